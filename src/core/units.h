@@ -1,0 +1,34 @@
+// Unit conversions and physical constants. SI and radians inside Brisa;
+// degrees and knots appear only at the boundaries (files, CLI, CSV).
+#pragma once
+
+#include <cmath>
+#include <numbers>
+
+namespace brisa {
+
+inline constexpr double kPi = std::numbers::pi;
+inline constexpr double kTwoPi = 2.0 * std::numbers::pi;
+inline constexpr double kKnotToMps = 1852.0 / 3600.0;  // 1 kn = 1852 m/h (exact)
+
+constexpr double deg2rad(double deg) { return deg * (kPi / 180.0); }
+constexpr double rad2deg(double rad) { return rad * (180.0 / kPi); }
+constexpr double kn2mps(double kn) { return kn * kKnotToMps; }
+constexpr double mps2kn(double mps) { return mps / kKnotToMps; }
+
+/// Wraps an angle to (-pi, pi] [rad].
+inline double wrap_pi(double a) {
+  a = std::remainder(a, kTwoPi);  // in [-pi, pi]
+  return a <= -kPi ? a + kTwoPi : a;
+}
+
+/// Wraps an angle to [0, 2 pi) [rad].
+inline double wrap_2pi(double a) {
+  a = std::fmod(a, kTwoPi);
+  return a < 0.0 ? a + kTwoPi : a;
+}
+
+/// Compass degrees [0, 360) from a heading in radians.
+inline double compass_deg(double rad) { return rad2deg(wrap_2pi(rad)); }
+
+}  // namespace brisa

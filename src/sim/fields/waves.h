@@ -1,0 +1,66 @@
+// Sea surface: a sum of Gerstner components (paper Eqs. 6-7) whose
+// amplitudes, frequencies and directions come from a wave spectrum
+// (Pierson-Moskowitz or JONSWAP), with seed-driven random phases.
+// Frames: NED horizontal coordinates (north, east) [m]; elevation zeta is
+// positive UP (the free surface is at z_down = -zeta).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "core/types.h"
+
+namespace brisa {
+
+enum class WaveSpectrum { jonswap, pierson_moskowitz };
+
+/// Explicit sea-state description (scenario `waves:` with model gerstner).
+struct WaveSpectrumParams {
+  WaveSpectrum spectrum = WaveSpectrum::jonswap;
+  double significant_height_m = 0.0;  ///< H_s = 4 sqrt(m0)
+  double peak_period_s = 3.0;         ///< T_p
+  double from_deg = 0.0;              ///< compass direction the waves come FROM
+  int components = 8;                 ///< number of Gerstner components (<= kMaxComponents)
+  double spread_deg = 30.0;           ///< directional spread (half-width) around the mean
+  double gamma = 3.3;                 ///< JONSWAP peak enhancement
+  double steepness = 0.5;             ///< Gerstner steepness Q in [0, 1] (0 = linear Airy)
+  std::uint64_t seed = 0;             ///< phases and directions
+};
+
+/// The component list, in structure-of-arrays form for fast evaluation.
+struct WaveField {
+  static constexpr int kMaxComponents = 64;
+  int n = 0;                                   ///< components in use (0 = calm)
+  std::array<double, kMaxComponents> a{};      ///< amplitude [m]
+  std::array<double, kMaxComponents> kn{};     ///< wave vector, north component [rad/m]
+  std::array<double, kMaxComponents> ke{};     ///< wave vector, east component [rad/m]
+  std::array<double, kMaxComponents> omega{};  ///< angular frequency [rad/s] (omega^2 = g k)
+  std::array<double, kMaxComponents> phase{};  ///< phase [rad]
+  std::array<double, kMaxComponents> q{};      ///< per-component Gerstner steepness (q_i a_i k_i <= 1 summed)
+  int inversion_iterations = 3;                ///< fixed-point iterations of the horizontal inversion
+  double gravity_mps2 = 9.81;
+};
+
+/// Builds the components from a spectrum (deterministic from params.seed).
+WaveField make_wave_field(const WaveSpectrumParams& params, double gravity_mps2 = 9.81);
+
+/// Surface elevation and its first derivatives at a fixed horizontal point.
+struct SurfaceJet {
+  double zeta = 0.0;      ///< elevation, positive up [m]
+  double dzeta_dn = 0.0;  ///< slope along north [-]
+  double dzeta_de = 0.0;  ///< slope along east [-]
+  double dzeta_dt = 0.0;  ///< rate of change at the fixed point [m/s]
+};
+
+/// Elevation at horizontal point (north, east) and time t: inverts the Gerstner
+/// horizontal displacement (Eq. 6) by fixed-point iterations, then Eq. 7.
+double elevation(const WaveField& w, double north, double east, double t);
+
+/// Elevation and its derivatives at a fixed horizontal point.
+SurfaceJet surface_jet(const WaveField& w, double north, double east, double t);
+
+/// Water-particle velocity (NED) at a horizontal point and depth below the
+/// local surface [m >= 0], deep-water decay e^{-k depth}.
+Vec3 orbital_velocity(const WaveField& w, double north, double east, double depth_m, double t);
+
+}  // namespace brisa

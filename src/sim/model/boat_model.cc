@@ -1,0 +1,169 @@
+#include "sim/model/boat_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "core/rotation.h"
+#include "core/units.h"
+
+namespace brisa {
+
+void FoilCoefficients::lookup(double alpha_rad, double& cl_out, double& cd_out) const {
+  double x = alpha_rad * (180.0 / kPi);
+  x = std::clamp(x, 0.0, 180.0);
+  int i = static_cast<int>(x);
+  if (i >= kN - 1) i = kN - 2;
+  const double f = x - i;
+  cl_out = cl[i] + f * (cl[i + 1] - cl[i]);
+  cd_out = cd[i] + f * (cd[i + 1] - cd[i]);
+}
+
+double BoatModel::thrust(int level) const {
+  level = std::clamp(level, -propeller_max_level, propeller_max_level);
+  return propeller_thrust[static_cast<std::size_t>(level + propeller_max_level)];
+}
+
+namespace {
+
+Mat3 element_inertia(const std::array<double, 6>& i) {
+  // [Ixx Iyy Izz Ixy Ixz Iyz], tensor with -products off the diagonal
+  Mat3 m;
+  m << i[0], -i[3], -i[4],
+       -i[3], i[1], -i[5],
+       -i[4], -i[5], i[2];
+  return m;
+}
+
+void check_table(const FoilTable& t, const std::string& key, const std::string& file,
+                 std::vector<Diagnostic>& out) {
+  const auto n = t.angle_deg.size();
+  if (n < 2) {
+    out.push_back({file, 0, key + ".angle_deg", std::to_string(n) + " values", "needs >= 2 angles"});
+    return;
+  }
+  if (t.cl.size() != n || t.cd.size() != n)
+    out.push_back({file, 0, key, "", "angle_deg, cl and cd must have the same length (" +
+                                         std::to_string(n) + ")"});
+  if (t.angle_deg.front() != 0.0 || t.angle_deg.back() != 180.0)
+    out.push_back({file, 0, key + ".angle_deg", "", "must run from 0 to 180 deg"});
+  for (std::size_t i = 1; i < n; ++i)
+    if (!(t.angle_deg[i] > t.angle_deg[i - 1])) {
+      out.push_back({file, 0, key + ".angle_deg", std::to_string(t.angle_deg[i]),
+                     "must be strictly increasing"});
+      break;
+    }
+}
+
+FoilCoefficients resample(const FoilTable& t) {
+  FoilCoefficients c;
+  std::size_t j = 0;
+  for (int deg = 0; deg < FoilCoefficients::kN; ++deg) {
+    const double x = deg;
+    while (j + 2 < t.angle_deg.size() && t.angle_deg[j + 1] < x) ++j;
+    const double x0 = t.angle_deg[j], x1 = t.angle_deg[j + 1];
+    const double f = std::clamp((x - x0) / (x1 - x0), 0.0, 1.0);
+    c.cl[deg] = t.cl[j] + f * (t.cl[j + 1] - t.cl[j]);
+    c.cd[deg] = t.cd[j] + f * (t.cd[j + 1] - t.cd[j]);
+  }
+  return c;
+}
+
+Foil make_foil(const FoilParams& p) {
+  return {0.5 * p.fluid_density_kgm3 * p.area_m2, resample(p.table)};
+}
+
+}  // namespace
+
+BoatModel compile_boat_model(const BoatParams& p, const std::string& file) {
+  std::vector<Diagnostic> errs;
+  if (p.mass_elements.empty()) errs.push_back({file, 0, "mass_elements", "", "needs >= 1 element"});
+  check_table(p.sail.foil.table, "sail.foil.table", file, errs);
+  check_table(p.rudder.foil.table, "rudder.foil.table", file, errs);
+  check_table(p.keel.foil.table, "keel.foil.table", file, errs);
+  const auto n_thrust = static_cast<std::size_t>(2 * p.propeller.max_level + 1);
+  if (p.propeller.thrust_n.size() != n_thrust)
+    errs.push_back({file, 0, "propeller.thrust_n", std::to_string(p.propeller.thrust_n.size()) + " values",
+                    "needs 2 max_level + 1 = " + std::to_string(n_thrust) + " values"});
+  if (2 * p.hydrostatics.strips_per_side > BoatModel::kMaxStrips)
+    errs.push_back({file, 0, "hydrostatics.strips_per_side", std::to_string(p.hydrostatics.strips_per_side),
+                    "must be <= " + std::to_string(BoatModel::kMaxStrips / 2)});
+  if (!errs.empty()) throw InputError(std::move(errs));
+
+  BoatModel m;
+  m.params = p;
+
+  // lumped rigid body: mass, CG, inertia about the origin (parallel axes)
+  double mass = 0.0;
+  Vec3 first_moment = Vec3::Zero();
+  Mat3 inertia_o = Mat3::Zero();
+  for (const auto& e : p.mass_elements) {
+    mass += e.mass_kg;
+    first_moment += e.mass_kg * e.cg_m;
+    const Mat3 s = skew(e.cg_m);
+    inertia_o += element_inertia(e.inertia_kgm2) - e.mass_kg * s * s;
+  }
+  m.mass_kg = mass;
+  m.r_g = first_moment / mass;
+  m.inertia_o = inertia_o;
+
+  // M_RB about the origin (Fossen 2021, Eq. 3.44)
+  const Mat3 s_rg = skew(m.r_g);
+  m.m_rb.setZero();
+  m.m_rb.topLeftCorner<3, 3>() = mass * Mat3::Identity();
+  m.m_rb.topRightCorner<3, 3>() = -mass * s_rg;
+  m.m_rb.bottomLeftCorner<3, 3>() = mass * s_rg;
+  m.m_rb.bottomRightCorner<3, 3>() = inertia_o;
+  m.m_a.setZero();
+  for (int i = 0; i < 6; ++i) m.m_a(i, i) = p.hull.added_mass[static_cast<std::size_t>(i)];
+  m.m_inv = (m.m_rb + m.m_a).inverse();
+
+  for (int i = 0; i < 6; ++i) {
+    m.d_lin[i] = p.hull.linear_damping[static_cast<std::size_t>(i)];
+    m.d_quad[i] = p.hull.quadratic_damping[static_cast<std::size_t>(i)];
+  }
+  m.astern_surge_factor = p.hull.astern_surge_damping_factor;
+  m.added_mass_coriolis = p.hull.added_mass_coriolis;
+
+  // strip grid (paper Fig. 9): rows at +-W/2, strip centres x_j = ((j - 0.5)/N - 0.5) L
+  const auto& h = p.hydrostatics;
+  const int n = h.strips_per_side;
+  m.n_strips = 2 * n;
+  int k = 0;
+  for (int row = 0; row < 2; ++row) {
+    const double y = (row == 0 ? -0.5 : 0.5) * h.grid_width_m;
+    for (int j = 1; j <= n; ++j) {
+      const double x = ((j - 0.5) / n - 0.5) * h.grid_length_m;
+      m.strip_pos[static_cast<std::size_t>(k++)] = h.grid_center_m + Vec3(x, y, 0.0);
+    }
+  }
+  m.strip_length_m = h.grid_length_m / n;
+  m.strip_radius_m = h.strip_radius_m;
+  m.gravity = h.gravity_mps2;
+  m.rho_water = h.water_density_kgm3;
+  m.rho_g_water = h.water_density_kgm3 * h.gravity_mps2;
+
+  m.sail = make_foil(p.sail.foil);
+  m.rudder = make_foil(p.rudder.foil);
+  m.keel = make_foil(p.keel.foil);
+  m.boom_pivot = p.sail.boom_pivot_m;
+  m.sail_ce_along = p.sail.ce_along_boom_m;
+  m.sail_ce_above = p.sail.ce_above_boom_m;
+  m.rudder_cp = p.rudder.cp_m;
+  m.keel_cp = p.keel.cp_m;
+
+  m.boom_inertia = p.boom.inertia_kgm2;
+  m.boom_damping = p.boom.damping_nms;
+  m.boom_mass = p.boom.mass_kg;
+  m.boom_cg_along = p.boom.cg_along_boom_m;
+  m.boom_max_rad = deg2rad(p.boom.max_angle_deg);
+  m.sheet_rate_radps = deg2rad(p.boom.sheet_rate_dps);
+  m.rudder_max_rad = deg2rad(p.rudder.max_angle_deg);
+  m.rudder_rate_radps = deg2rad(p.rudder.rate_dps);
+  m.propeller_pos = p.propeller.position_m;
+  m.propeller_max_level = p.propeller.max_level;
+  for (std::size_t i = 0; i < n_thrust; ++i) m.propeller_thrust[i] = p.propeller.thrust_n[i];
+  return m;
+}
+
+}  // namespace brisa
