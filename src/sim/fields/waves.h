@@ -28,6 +28,8 @@ struct WaveSpectrumParams {
 };
 
 /// The component list, in structure-of-arrays form for fast evaluation.
+/// Phase of component i: theta_i = kn_i north0 + ke_i east0 - omega_i t + phase_i.
+/// The evaluators read only entries i < n (n clamped to [0, kMaxComponents]).
 struct WaveField {
   static constexpr int kMaxComponents = 64;
   int n = 0;                                   ///< components in use (0 = calm)
@@ -42,7 +44,25 @@ struct WaveField {
 };
 
 /// Builds the components from a spectrum (deterministic from params.seed).
+/// Equal-energy frequency bins, amplitudes a_i = sqrt(2 m0 / n) so that
+/// 4 sqrt(sum a_i^2 / 2) = H_s exactly; uniform q_i = Q / sum_j a_j k_j.
+/// H_s = 0 or components <= 0 gives a calm field (n = 0); components above
+/// kMaxComponents are clamped. Throws std::invalid_argument on H_s < 0,
+/// T_p <= 0, gamma < 1, spread outside [0, 180], Q outside [0, 1], g <= 0
+/// or non-finite values. Entries at index >= n are zero. See docs/waves.md.
 WaveField make_wave_field(const WaveSpectrumParams& params, double gravity_mps2 = 9.81);
+
+/// H_s of the discrete field, 4 sqrt(sum a_i^2 / 2) [m].
+double significant_height(const WaveField& w);
+
+/// Forward Gerstner map (Eqs. 6-7): where the surface point with reference
+/// (north0, east0) is at time t, and its elevation.
+struct GerstnerPoint {
+  double north = 0.0;  ///< displaced horizontal position [m]
+  double east = 0.0;
+  double zeta = 0.0;   ///< elevation, positive up [m]
+};
+GerstnerPoint gerstner_point(const WaveField& w, double north0, double east0, double t);
 
 /// Surface elevation and its first derivatives at a fixed horizontal point.
 struct SurfaceJet {
@@ -56,11 +76,15 @@ struct SurfaceJet {
 /// horizontal displacement (Eq. 6) by fixed-point iterations, then Eq. 7.
 double elevation(const WaveField& w, double north, double east, double t);
 
-/// Elevation and its derivatives at a fixed horizontal point.
+/// Elevation and its derivatives at a fixed horizontal point (implicit
+/// differentiation through the inversion; zeta equals elevation()).
 SurfaceJet surface_jet(const WaveField& w, double north, double east, double t);
 
 /// Water-particle velocity (NED) at a horizontal point and depth below the
 /// local surface [m >= 0], deep-water decay e^{-k depth}.
+/// Linear (Airy) kinematics at the phase of the inverted reference point:
+/// horizontal sum a w khat cos(theta) e^{-k d}, down -sum a w sin(theta) e^{-k d}.
+/// Negative depths are treated as 0.
 Vec3 orbital_velocity(const WaveField& w, double north, double east, double depth_m, double t);
 
 }  // namespace brisa

@@ -18,4 +18,13 @@ BoatModel load_boat(const std::string& path);
 /// or a path (absolute, or relative to `relative_to_dir`).
 std::string resolve_boat_path(const std::string& boat, const std::string& relative_to_dir);
 
+/// Directory of the shipped data: $BRISA_DATA_DIR if set, else the build's data/.
+std::string brisa_data_dir();
+
+/// True for a boat name (no '/', no .yaml/.yml suffix) rather than a path.
+bool is_boat_name(const std::string& boat);
+
+/// The parameters as a boat file (every key; parse_boat_params reads it back).
+std::string boat_params_yaml(const BoatParams& params);
+
 }  // namespace brisa

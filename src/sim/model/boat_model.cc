@@ -134,7 +134,7 @@ BoatModel compile_boat_model(const BoatParams& p, const std::string& file) {
     const double y = (row == 0 ? -0.5 : 0.5) * h.grid_width_m;
     for (int j = 1; j <= n; ++j) {
       const double x = ((j - 0.5) / n - 0.5) * h.grid_length_m;
-      m.strip_pos[static_cast<std::size_t>(k++)] = h.grid_center_m + Vec3(x, y, 0.0);
+      m.strip_pos[static_cast<std::size_t>(k++)] = h.grid_center_m + Vec3(x, y, -h.strip_radius_m);
     }
   }
   m.strip_length_m = h.grid_length_m / n;

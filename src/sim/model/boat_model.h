@@ -45,7 +45,10 @@ struct BoatModel {
   // hydrostatics
   static constexpr int kMaxStrips = 32;
   int n_strips = 0;
-  std::array<Vec3, kMaxStrips> strip_pos{};  ///< strip keel points, body frame [m]
+  /// Strip axis points, body frame [m]: the centre of each half-cylinder's
+  /// circle, R above its keel point. Buoyancy on a circular section acts
+  /// through this point whatever the heel.
+  std::array<Vec3, kMaxStrips> strip_pos{};
   double strip_length_m = 0.0;
   double strip_radius_m = 0.0;
   double rho_g_water = 0.0;  ///< rho_w g [N/m^3]

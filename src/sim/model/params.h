@@ -37,7 +37,7 @@ struct MassElement {
   double mass_kg = 0.0;
   Vec3 cg_m = Vec3::Zero();  ///< centre of gravity, body frame
   /// Inertia about the element's own CG in body axes: Ixx Iyy Izz Ixy Ixz Iyz [kg m^2]
-  /// (products of inertia with the positive sign convention I_xy = -int x y dm).
+  /// (products I_xy = int x y dm, Fossen 2021 §3.3; the tensor holds -I_xy).
   std::array<double, 6> inertia_kgm2{};
 };
 template <class V> void visit(V& v, MassElement& p) {

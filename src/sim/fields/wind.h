@@ -1,0 +1,44 @@
+// True wind field: a uniform velocity (where the air goes, NED) at a
+// reference height, with a power-law shear over height above the surface:
+// V(h) = V_ref (h / h_ref)^alpha (Hsu, Meindl & Gilhousen 1994: alpha ~ 0.11
+// over the open sea).
+#pragma once
+
+#include <cmath>
+
+#include "core/types.h"
+
+namespace brisa {
+
+struct WindField {
+  Vec3 velocity_ref_n = Vec3::Zero();  ///< at reference height [m/s], horizontal
+  double reference_height_m = 10.0;
+  double shear_exponent = 0.11;
+  static constexpr double kMinHeight = 0.1;  ///< below this the profile is held constant [m]
+
+  /// Set from meteorological speed / from-direction (compass) [m/s, rad].
+  void set_from(double speed_mps, double from_rad) {
+    velocity_ref_n = Vec3(-speed_mps * std::cos(from_rad), -speed_mps * std::sin(from_rad), 0.0);
+  }
+  double speed_ref() const { return velocity_ref_n.norm(); }
+
+  /// Profile factor (h / h_ref)^alpha at a height above the surface [m].
+  double shear_factor(double height_m) const {
+    if (shear_exponent == 0.0) return 1.0;
+    const double h = height_m > kMinHeight ? height_m : kMinHeight;
+    return std::pow(h / reference_height_m, shear_exponent);
+  }
+
+  /// True wind at a height above the surface (NED) [m/s].
+  Vec3 at_height(double height_m) const { return shear_factor(height_m) * velocity_ref_n; }
+};
+
+/// Uniform current (where the water goes, NED) [m/s].
+struct CurrentField {
+  Vec3 velocity_n = Vec3::Zero();
+  void set_to(double speed_mps, double to_rad) {
+    velocity_n = Vec3(speed_mps * std::cos(to_rad), speed_mps * std::sin(to_rad), 0.0);
+  }
+};
+
+}  // namespace brisa

@@ -1,0 +1,185 @@
+// The resolved scenario (DIR/scenario.resolved.yaml): every key with its
+// value, defaults filled in, in file units. Wind speeds are written in m/s
+// (the unit Brisa stores; knots in a comment) so that parse_scenario reads
+// back an identical Scenario; angles are degrees that convert back exactly.
+#include <cstdio>
+#include <filesystem>
+
+#include "core/units.h"
+#include "sim/io/boat_yaml.h"
+#include "sim/io/scenario.h"
+#include "sim/io/number_text.h"
+#include "sim/io/yaml_writer.h"
+
+namespace brisa {
+
+namespace {
+
+void key(YAML::Emitter& out, const char* k) { out << YAML::Key << k << YAML::Value; }
+
+void emit_deg(YAML::Emitter& out, const char* k, double rad) { emit_number(out, k, degrees_of(rad)); }
+
+std::string knots_comment(double mps) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.4g kn", mps2kn(mps));
+  return buf;
+}
+
+// A boat name is kept; a path is written absolute, so the file works from anywhere.
+void emit_boat(YAML::Emitter& out, const Scenario& s) {
+  if (is_boat_name(s.boat) || s.boat_file.empty()) {
+    emit_string(out, "boat", s.boat);
+  } else {
+    const auto abs = std::filesystem::absolute(s.boat_file).lexically_normal().string();
+    emit_string(out, "boat", abs);
+  }
+  if (!s.boat_file.empty()) out << YAML::Comment("file: " + s.boat_file);
+}
+
+void emit_wind(YAML::Emitter& out, const ScenarioWind& w) {
+  key(out, "wind");
+  out << YAML::BeginMap;
+  const char* models[] = {"constant", "gusty", "timeseries", "guanabara"};
+  key(out, "model");
+  out << models[static_cast<int>(w.model)];
+  emit_number(out, "speed_mps", w.speed_mps);
+  out << YAML::Comment(knots_comment(w.speed_mps));
+  emit_deg(out, "from_deg", w.from_rad);
+  emit_number(out, "reference_height_m", w.reference_height_m);
+  emit_number(out, "shear_exponent", w.shear_exponent);
+  out << YAML::EndMap;
+}
+
+void emit_waves(YAML::Emitter& out, const ScenarioWaves& w) {
+  key(out, "waves");
+  out << YAML::BeginMap;
+  key(out, "model");
+  out << (w.enabled ? "gerstner" : "none");
+  if (w.enabled) {
+    const WaveSpectrumParams& p = w.spectrum;
+    emit_number(out, "significant_height_m", p.significant_height_m);
+    emit_number(out, "peak_period_s", p.peak_period_s);
+    emit_number(out, "from_deg", p.from_deg);
+    key(out, "spectrum");
+    out << (p.spectrum == WaveSpectrum::jonswap ? "jonswap" : "pierson_moskowitz");
+    key(out, "components");
+    out << std::to_string(p.components);
+    emit_number(out, "spread_deg", p.spread_deg);
+    emit_number(out, "gamma", p.gamma);
+    emit_number(out, "steepness", p.steepness);
+  }
+  out << YAML::EndMap;
+}
+
+void emit_waypoints(YAML::Emitter& out, const WaypointList& w) {
+  key(out, "waypoints");
+  out << YAML::BeginMap;
+  emit_number(out, "tolerance_m", w.tolerance_m);
+  key(out, "points");
+  out << YAML::Flow << YAML::BeginSeq;
+  for (const auto& [n, e] : w.points) {
+    out << YAML::Flow << YAML::BeginSeq << format_number(n) << format_number(e) << YAML::EndSeq;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+}
+
+void emit_controller(YAML::Emitter& out, const ScenarioController& c) {
+  key(out, "controller");
+  out << YAML::BeginMap;
+  const char* types[] = {"scripted", "pid", "policy"};
+  key(out, "type");
+  out << types[static_cast<int>(c.type)];
+  key(out, "commands");
+  out << YAML::BeginSeq;
+  for (const auto& k : c.commands) {
+    out << YAML::Flow << YAML::BeginMap;
+    emit_number(out, "t_s", k.t_s);
+    if (k.rudder_rad) emit_deg(out, "rudder_deg", *k.rudder_rad);
+    if (k.sheet_rad) emit_deg(out, "sheet_deg", *k.sheet_rad);
+    if (k.propeller) {
+      key(out, "propeller");
+      out << std::to_string(*k.propeller);
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+}
+
+void emit_events(YAML::Emitter& out, const std::vector<WeatherEvent>& events) {
+  key(out, "events");
+  out << YAML::BeginSeq;
+  for (const auto& e : events) {
+    out << YAML::Flow << YAML::BeginMap;
+    emit_number(out, "t_s", e.t_s);
+    if (e.wind_speed_mps || e.wind_from_rad) {
+      key(out, "wind");
+      out << YAML::BeginMap;
+      if (e.wind_speed_mps) emit_number(out, "speed_mps", *e.wind_speed_mps);
+      if (e.wind_from_rad) emit_deg(out, "from_deg", *e.wind_from_rad);
+      out << YAML::EndMap;
+    }
+    if (e.current_speed_mps || e.current_to_rad) {
+      key(out, "current");
+      out << YAML::BeginMap;
+      if (e.current_speed_mps) emit_number(out, "speed_mps", *e.current_speed_mps);
+      if (e.current_to_rad) emit_deg(out, "to_deg", *e.current_to_rad);
+      out << YAML::EndMap;
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+}
+
+}  // namespace
+
+std::string resolved_scenario_yaml(const Scenario& s) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  key(out, "version");
+  out << std::to_string(s.version);
+  emit_string(out, "name", s.name);
+  emit_boat(out, s);
+  emit_number(out, "duration_s", s.duration_s);
+  emit_number(out, "dt_s", s.dt_s);
+  key(out, "seed");
+  out << std::to_string(s.seed);
+
+  key(out, "origin");
+  out << YAML::Flow << YAML::BeginMap;
+  emit_number(out, "lat_deg", s.origin_lat_deg);
+  emit_number(out, "lon_deg", s.origin_lon_deg);
+  out << YAML::EndMap;
+
+  key(out, "start");
+  out << YAML::Flow << YAML::BeginMap;
+  emit_number(out, "north_m", s.start.north_m);
+  emit_number(out, "east_m", s.start.east_m);
+  emit_deg(out, "heading_deg", s.start.heading_rad);
+  emit_number(out, "surge_mps", s.start.surge_mps);
+  out << YAML::EndMap;
+
+  emit_wind(out, s.wind);
+  emit_waves(out, s.waves);
+
+  key(out, "current");
+  out << YAML::Flow << YAML::BeginMap;
+  emit_number(out, "speed_mps", s.current.speed_mps);
+  emit_deg(out, "to_deg", s.current.to_rad);
+  out << YAML::EndMap;
+
+  emit_waypoints(out, s.waypoints);
+  emit_controller(out, s.controller);
+  emit_events(out, s.events);
+
+  key(out, "output");
+  out << YAML::Flow << YAML::BeginMap;
+  emit_number(out, "log_period_s", s.output.log_period_s);
+  key(out, "forces");
+  out << (s.output.forces ? "true" : "false");
+  out << YAML::EndMap;
+  out << YAML::EndMap;
+  return "# Brisa scenario, resolved: every default filled in (docs/scenarios.md).\n" +
+         std::string(out.c_str()) + "\n";
+}
+
+}  // namespace brisa

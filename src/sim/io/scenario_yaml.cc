@@ -1,0 +1,263 @@
+// Scenario files (SCENARIO_FORMAT.md, version 1): file units (degrees, knots)
+// converted to the SI fields of Scenario; every problem collected, then
+// thrown together in one InputError.
+#include <algorithm>
+#include <filesystem>
+#include <initializer_list>
+
+#include "core/rng.h"
+#include "core/units.h"
+#include "sim/io/boat_yaml.h"
+#include "sim/io/number_text.h"
+#include "sim/io/scenario.h"
+#include "sim/io/yaml_reader.h"
+
+namespace brisa {
+
+namespace {
+
+constexpr std::uint64_t kWaveSeedStream = 1;  // derive_seed stream of the wave phases
+
+using Words = std::initializer_list<std::string_view>;
+
+std::string join(Words words, std::string_view sep) {
+  std::string s;
+  for (const auto w : words) s += (s.empty() ? "" : std::string(sep)) + std::string(w);
+  return s;
+}
+
+// Index of the word at `key` in `words`; `fallback` when absent, -1 when invalid.
+int read_choice(YamlMap& m, std::string_view key, Words words, int fallback) {
+  if (!m.has(key)) return fallback;
+  std::string word;
+  if (!m(key, word)) return -1;
+  int i = 0;
+  for (const auto w : words) {
+    if (w == word) return i;
+    ++i;
+  }
+  m.error(key, "must be one of " + join(words, ", "));
+  return -1;
+}
+
+std::string word_at(Words words, int i) { return std::string(*(words.begin() + i)); }
+
+// Degrees at `key` converted to radians; false when absent or invalid.
+bool read_deg(YamlMap& m, std::string_view key, double& rad, Rule rule = Rule::any()) {
+  double deg = 0.0;
+  if (!m(key, deg, rule)) return false;
+  rad = deg2rad(deg);
+  return true;
+}
+
+// speed_mps | speed_kn, in m/s. `required`: exactly one; else at most one.
+std::optional<double> read_speed(YamlMap& m, bool required) {
+  const bool mps = m.has("speed_mps"), kn = m.has("speed_kn");
+  if (mps && kn) {
+    m.take("speed_mps");
+    m.take("speed_kn");
+    m.error(m.line("speed_kn") >= m.line("speed_mps") ? "speed_kn" : "speed_mps",
+            required ? "give exactly one of speed_mps, speed_kn" : "give only one of speed_mps, speed_kn");
+    return std::nullopt;
+  }
+  double v = 0.0;
+  if (mps && m("speed_mps", v, Rule::nonnegative())) return v;
+  if (kn && m("speed_kn", v, Rule::nonnegative())) return kn2mps(v);
+  if (!mps && !kn && required) m.problem("give exactly one of speed_mps, speed_kn");
+  return std::nullopt;
+}
+
+void read_seed(YamlMap& m, std::uint64_t& seed) {
+  const YAML::Node* n = m.take("seed");
+  if (!n) return;
+  std::uint64_t v = 0;
+  if (!is_plain_scalar(*n) || parse_uint64(n->Scalar(), v) != NumberText::ok)
+    m.error("seed", "must be a non-negative integer (at most 18446744073709551615)");
+  else
+    seed = v;
+}
+
+void read_start(YamlMap& m, ScenarioStart& s) {
+  m("north_m", s.north_m);
+  m("east_m", s.east_m);
+  read_deg(m, "heading_deg", s.heading_rad);
+  m("surge_mps", s.surge_mps);
+}
+
+void read_wind(YamlMap& m, ScenarioWind& w) {
+  const Words models = {"constant", "gusty", "timeseries", "guanabara"};
+  const int model = read_choice(m, "model", models, 0);
+  if (model < 0) return m.skip_rest();
+  if (model > 0) {
+    m.error("model", "wind model '" + word_at(models, model) + "' is not supported yet (weather issue)");
+    return m.skip_rest();
+  }
+  w.model = WindModel::constant;
+  if (const auto v = read_speed(m, true)) w.speed_mps = *v;
+  double from = 0.0;
+  if (m.require("from_deg", from)) w.from_rad = deg2rad(from);
+  m("reference_height_m", w.reference_height_m, Rule::positive());
+  m("shear_exponent", w.shear_exponent, Rule::range(0.0, 0.5));
+}
+
+void read_waves(YamlMap& m, ScenarioWaves& w) {
+  const int model = read_choice(m, "model", {"none", "gerstner"}, 0);
+  if (model < 0) return m.skip_rest();
+  if (model == 0) return m.reject_rest("used only with waves.model: gerstner");
+  w.enabled = true;
+  bool from_wind = false;
+  if (m("from_wind", from_wind) && from_wind) {
+    m.error("from_wind", "waves from the wind are not supported yet (waves issue)");
+    return m.skip_rest();
+  }
+  if (m.take("fetch_km")) m.error("fetch_km", "fetch_km is not supported yet (waves issue)");
+  WaveSpectrumParams& p = w.spectrum;
+  m.require("significant_height_m", p.significant_height_m, Rule::nonnegative());
+  m.require("peak_period_s", p.peak_period_s, Rule::positive());
+  m.require("from_deg", p.from_deg);
+  const int spectrum = read_choice(m, "spectrum", {"jonswap", "pierson_moskowitz"}, 0);
+  if (spectrum >= 0) p.spectrum = spectrum == 0 ? WaveSpectrum::jonswap : WaveSpectrum::pierson_moskowitz;
+  m("components", p.components, Rule::range(1, 64));
+  m("spread_deg", p.spread_deg, Rule::range(0.0, 90.0));
+  m("gamma", p.gamma, Rule::range(1.0, 10.0));
+  m("steepness", p.steepness, Rule::range(0.0, 1.0));
+}
+
+void read_current(YamlMap& m, ScenarioCurrent& c) {
+  m("speed_mps", c.speed_mps, Rule::nonnegative());
+  read_deg(m, "to_deg", c.to_rad);
+}
+
+void read_waypoints(YamlMap& m, WaypointList& w) {
+  m("tolerance_m", w.tolerance_m, Rule::positive());
+  const YAML::Node* pts = m.take("points");
+  if (!pts || pts->IsNull()) return;
+  if (!pts->IsSequence()) return m.error("points", "must be a list of [north_m, east_m] pairs");
+  std::size_t i = 0;
+  for (const auto& item : *pts) {
+    double ne[2] = {0.0, 0.0};
+    const std::string path = m.path("points") + "[" + std::to_string(i++) + "]";
+    if (read_numbers(m.diagnostics(), item, path, node_line(item, m.line("points")), ne, 2))
+      w.points.emplace_back(ne[0], ne[1]);
+  }
+}
+
+void read_command(YamlMap& m, std::vector<ScriptedCommand>& cmds) {
+  ScriptedCommand c;
+  if (m.require("t_s", c.t_s, Rule::nonnegative()) && !cmds.empty() && c.t_s < cmds.back().t_s)
+    m.error("t_s", "must be >= the t_s of the command before (" + format_number(cmds.back().t_s) + ")");
+  double rad = 0.0;
+  if (read_deg(m, "rudder_deg", rad, Rule::range(-60.0, 60.0))) c.rudder_rad = rad;
+  if (read_deg(m, "sheet_deg", rad, Rule::range(0.0, 90.0))) c.sheet_rad = rad;
+  int level = 0;
+  if (m("propeller", level, Rule::range(-5, 5))) c.propeller = level;
+  cmds.push_back(c);
+}
+
+void read_controller(YamlMap& m, ScenarioController& c) {
+  const Words types = {"scripted", "pid", "policy"};
+  const int type = read_choice(m, "type", types, 0);
+  if (type < 0) return m.skip_rest();
+  if (type > 0) {
+    m.error("type", "controller '" + word_at(types, type) + "' is not supported yet (agents issue)");
+    return m.skip_rest();
+  }
+  c.type = ControllerType::scripted;
+  m.list("commands", [&](YamlMap& item, std::size_t) { read_command(item, c.commands); });
+}
+
+void read_event(YamlMap& m, std::vector<WeatherEvent>& events) {
+  WeatherEvent e;
+  m.require("t_s", e.t_s, Rule::nonnegative());
+  const bool wind = m.map("wind", [&](YamlMap& w) {
+    e.wind_speed_mps = read_speed(w, false);
+    double rad = 0.0;
+    if (read_deg(w, "from_deg", rad)) e.wind_from_rad = rad;
+  });
+  const bool current = m.map("current", [&](YamlMap& c) {
+    double v = 0.0, rad = 0.0;
+    if (c("speed_mps", v, Rule::nonnegative())) e.current_speed_mps = v;
+    if (read_deg(c, "to_deg", rad)) e.current_to_rad = rad;
+  });
+  if (!wind && !current && !m.has("wind") && !m.has("current"))
+    m.problem("an event needs wind and/or current");
+  events.push_back(e);
+}
+
+void read_output(YamlMap& m, ScenarioOutput& o) {
+  m("log_period_s", o.log_period_s, Rule::positive());
+  m("forces", o.forces);
+}
+
+void read_scenario(YamlMap& m, Scenario& s) {
+  if (m.require("version", s.version) && s.version != 1) m.error("version", "must be 1 (the only format version)");
+  m("name", s.name);
+  if (m("boat", s.boat) && s.boat.empty()) m.error("boat", "must not be empty");
+  m.require("duration_s", s.duration_s, Rule::positive());
+  double dt = 0.0;
+  if (m("dt_s", dt)) {
+    if (dt > 0.0 && dt <= 0.1)
+      s.dt_s = dt;
+    else
+      m.error("dt_s", "must be in (0, 0.1]");
+  }
+  read_seed(m, s.seed);
+  m.map("origin", [&](YamlMap& o) {
+    o("lat_deg", s.origin_lat_deg, Rule::range(-90.0, 90.0));
+    o("lon_deg", s.origin_lon_deg, Rule::range(-180.0, 180.0));
+  });
+  m.map("start", [&](YamlMap& x) { read_start(x, s.start); });
+  m.map("wind", [&](YamlMap& x) { read_wind(x, s.wind); });
+  m.map("waves", [&](YamlMap& x) { read_waves(x, s.waves); });
+  m.map("current", [&](YamlMap& x) { read_current(x, s.current); });
+  if (const YAML::Node* obstacles = m.take("obstacles"))
+    if (!obstacles->IsNull() && !(obstacles->IsSequence() && obstacles->size() == 0))
+      m.error("obstacles", "obstacles are not supported yet (world issue)");
+  m.map("waypoints", [&](YamlMap& x) { read_waypoints(x, s.waypoints); });
+  m.map("controller", [&](YamlMap& x) { read_controller(x, s.controller); });
+  m.list("events", [&](YamlMap& x, std::size_t) { read_event(x, s.events); });
+  std::stable_sort(s.events.begin(), s.events.end(),
+                   [](const WeatherEvent& a, const WeatherEvent& b) { return a.t_s < b.t_s; });
+  m.map("output", [&](YamlMap& x) { read_output(x, s.output); });
+  s.waves.spectrum.seed = derive_seed(s.seed, kWaveSeedStream);
+}
+
+// Resolves the boat reference against the scenario's directory; it must exist.
+void resolve_boat(YamlMap& m, Scenario& s) {
+  if (s.boat.empty()) return;
+  const std::string dir = std::filesystem::path(s.file).parent_path().string();
+  s.boat_file = resolve_boat_path(s.boat, dir);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(s.boat_file, ec))
+    m.diagnostics().add(m.has("boat") ? m.line("boat") : 0, "boat", s.boat, "file not found: " + s.boat_file);
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& file_name) {
+  YamlDiagnostics d(file_name);
+  Scenario s;
+  s.file = file_name;
+  YAML::Node root;
+  if (parse_yaml(yaml_text, d, root) && check_root_map(root, d)) {
+    try {
+      YamlMap m(d, root, "", 1, /*required=*/false);
+      read_scenario(m, s);
+      resolve_boat(m, s);
+      m.finish();
+    } catch (const YAML::Exception& e) {
+      d.add(0, "", "", std::string("invalid YAML: ") + e.what());
+    }
+  }
+  d.throw_if_any();
+  return s;
+}
+
+Scenario load_scenario(const std::string& path) {
+  YamlDiagnostics d(path);
+  std::string text;
+  if (!read_text_file(path, text, d)) d.throw_if_any();
+  return parse_scenario(text, path);
+}
+
+}  // namespace brisa

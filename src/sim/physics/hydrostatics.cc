@@ -1,0 +1,58 @@
+#include "sim/physics/hydrostatics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/rotation.h"
+
+namespace brisa {
+
+double segment_area(double r, double h) {
+  h = std::clamp(h, 0.0, r);
+  const double d = r - h;
+  return r * r * std::acos(d / r) - d * std::sqrt(std::max(0.0, 2.0 * r * h - h * h));
+}
+
+double strip_buoyancy(const BoatModel& m, double axis_depth_m) {
+  const double h = m.strip_radius_m + axis_depth_m;
+  if (h <= 0.0) return 0.0;
+  return m.rho_g_water * m.strip_length_m * segment_area(m.strip_radius_m, h);
+}
+
+Vec3 hydrostatic_residual(const BoatModel& m, double z, double phi, double theta) {
+  const Mat3 R = rzyx(phi, theta, 0.0);
+  const Vec3 down_b = R.row(2).transpose();  // NED down in body axes
+  Vec3 f = m.mass_kg * m.gravity * down_b;
+  Vec3 moment = m.r_g.cross(f);
+  for (int i = 0; i < m.n_strips; ++i) {
+    const Vec3& r = m.strip_pos[static_cast<std::size_t>(i)];
+    const double depth = z + R.row(2).dot(r);
+    const Vec3 fb = -strip_buoyancy(m, depth) * down_b;
+    f += fb;
+    moment += r.cross(fb);
+  }
+  return {f.z(), moment.x(), moment.y()};
+}
+
+Vec3 hydrostatic_equilibrium(const BoatModel& m) {
+  Vec3 x(0.5 * m.strip_radius_m, 0.0, 0.0);  // z, phi, theta
+  for (int iter = 0; iter < 50; ++iter) {
+    const Vec3 r = hydrostatic_residual(m, x[0], x[1], x[2]);
+    if (r.norm() < 1e-9 * m.mass_kg * m.gravity) break;
+    Mat3 J;
+    for (int j = 0; j < 3; ++j) {
+      Vec3 xp = x;
+      const double h = 1e-7;
+      xp[j] += h;
+      J.col(j) = (hydrostatic_residual(m, xp[0], xp[1], xp[2]) - r) / h;
+    }
+    Vec3 dx = J.fullPivLu().solve(-r);
+    // damped step: keep the strips inside their valid immersion range
+    const double lim = 0.25 * m.strip_radius_m;
+    const double s = std::max({1.0, std::abs(dx[0]) / lim, std::abs(dx[1]) / 0.2, std::abs(dx[2]) / 0.2});
+    x += dx / s;
+  }
+  return x;
+}
+
+}  // namespace brisa
