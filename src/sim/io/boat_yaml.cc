@@ -81,7 +81,8 @@ bool is_boat_name(const std::string& boat) {
 
 std::string resolve_boat_path(const std::string& boat, const std::string& relative_to_dir) {
   namespace fs = std::filesystem;
-  if (is_boat_name(boat)) return (fs::path(brisa_data_dir()) / "boats" / (boat + ".yaml")).lexically_normal().string();
+  if (is_boat_name(boat))
+    return (fs::path(brisa_data_dir()) / "boats" / (boat + ".yaml")).lexically_normal().string();
   fs::path p(boat);
   if (p.is_relative() && !relative_to_dir.empty()) p = fs::path(relative_to_dir) / p;
   return p.lexically_normal().string();

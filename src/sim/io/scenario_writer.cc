@@ -17,6 +17,12 @@ namespace {
 
 void key(YAML::Emitter& out, const char* k) { out << YAML::Key << k << YAML::Value; }
 
+// An empty list is written `[]` on the key's line.
+void begin_list(YAML::Emitter& out, bool empty) {
+  if (empty) out << YAML::Flow;
+  out << YAML::BeginSeq;
+}
+
 void emit_deg(YAML::Emitter& out, const char* k, double rad) { emit_number(out, k, degrees_of(rad)); }
 
 std::string knots_comment(double mps) {
@@ -30,8 +36,9 @@ void emit_boat(YAML::Emitter& out, const Scenario& s) {
   if (is_boat_name(s.boat) || s.boat_file.empty()) {
     emit_string(out, "boat", s.boat);
   } else {
-    const auto abs = std::filesystem::absolute(s.boat_file).lexically_normal().string();
-    emit_string(out, "boat", abs);
+    std::error_code ec;  // absolute() fails only without a working directory
+    const auto abs = std::filesystem::absolute(s.boat_file, ec);
+    emit_string(out, "boat", ec ? s.boat_file : abs.lexically_normal().string());
   }
   if (!s.boat_file.empty()) out << YAML::Comment("file: " + s.boat_file);
 }
@@ -90,7 +97,7 @@ void emit_controller(YAML::Emitter& out, const ScenarioController& c) {
   key(out, "type");
   out << types[static_cast<int>(c.type)];
   key(out, "commands");
-  out << YAML::BeginSeq;
+  begin_list(out, c.commands.empty());
   for (const auto& k : c.commands) {
     out << YAML::Flow << YAML::BeginMap;
     emit_number(out, "t_s", k.t_s);
@@ -107,7 +114,7 @@ void emit_controller(YAML::Emitter& out, const ScenarioController& c) {
 
 void emit_events(YAML::Emitter& out, const std::vector<WeatherEvent>& events) {
   key(out, "events");
-  out << YAML::BeginSeq;
+  begin_list(out, events.empty());
   for (const auto& e : events) {
     out << YAML::Flow << YAML::BeginMap;
     emit_number(out, "t_s", e.t_s);

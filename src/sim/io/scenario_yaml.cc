@@ -22,7 +22,10 @@ using Words = std::initializer_list<std::string_view>;
 
 std::string join(Words words, std::string_view sep) {
   std::string s;
-  for (const auto w : words) s += (s.empty() ? "" : std::string(sep)) + std::string(w);
+  for (const auto w : words) {
+    if (!s.empty()) s.append(sep);
+    s.append(w);
+  }
   return s;
 }
 
@@ -56,8 +59,9 @@ std::optional<double> read_speed(YamlMap& m, bool required) {
   if (mps && kn) {
     m.take("speed_mps");
     m.take("speed_kn");
-    m.error(m.line("speed_kn") >= m.line("speed_mps") ? "speed_kn" : "speed_mps",
-            required ? "give exactly one of speed_mps, speed_kn" : "give only one of speed_mps, speed_kn");
+    m.diagnostics().add(std::max(m.line("speed_mps"), m.line("speed_kn")), m.path(), "",
+                        required ? "give exactly one of speed_mps, speed_kn"
+                                 : "give only one of speed_mps, speed_kn");
     return std::nullopt;
   }
   double v = 0.0;
@@ -169,18 +173,17 @@ void read_controller(YamlMap& m, ScenarioController& c) {
 void read_event(YamlMap& m, std::vector<WeatherEvent>& events) {
   WeatherEvent e;
   m.require("t_s", e.t_s, Rule::nonnegative());
-  const bool wind = m.map("wind", [&](YamlMap& w) {
+  m.map("wind", [&](YamlMap& w) {
     e.wind_speed_mps = read_speed(w, false);
     double rad = 0.0;
     if (read_deg(w, "from_deg", rad)) e.wind_from_rad = rad;
   });
-  const bool current = m.map("current", [&](YamlMap& c) {
+  m.map("current", [&](YamlMap& c) {
     double v = 0.0, rad = 0.0;
     if (c("speed_mps", v, Rule::nonnegative())) e.current_speed_mps = v;
     if (read_deg(c, "to_deg", rad)) e.current_to_rad = rad;
   });
-  if (!wind && !current && !m.has("wind") && !m.has("current"))
-    m.problem("an event needs wind and/or current");
+  if (!m.has("wind") && !m.has("current")) m.problem("an event needs wind and/or current");
   events.push_back(e);
 }
 
@@ -189,10 +192,16 @@ void read_output(YamlMap& m, ScenarioOutput& o) {
   m("forces", o.forces);
 }
 
-void read_scenario(YamlMap& m, Scenario& s) {
-  if (m.require("version", s.version) && s.version != 1) m.error("version", "must be 1 (the only format version)");
+// Reads every key; false when the boat reference itself is invalid.
+bool read_scenario(YamlMap& m, Scenario& s) {
+  if (m.require("version", s.version) && s.version != 1)
+    m.error("version", "must be 1 (the only format version)");
   m("name", s.name);
-  if (m("boat", s.boat) && s.boat.empty()) m.error("boat", "must not be empty");
+  bool boat_ok = !m.has("boat") || m("boat", s.boat);
+  if (boat_ok && s.boat.empty()) {
+    m.error("boat", "must not be empty");
+    boat_ok = false;
+  }
   m.require("duration_s", s.duration_s, Rule::positive());
   double dt = 0.0;
   if (m("dt_s", dt)) {
@@ -220,11 +229,11 @@ void read_scenario(YamlMap& m, Scenario& s) {
                    [](const WeatherEvent& a, const WeatherEvent& b) { return a.t_s < b.t_s; });
   m.map("output", [&](YamlMap& x) { read_output(x, s.output); });
   s.waves.spectrum.seed = derive_seed(s.seed, kWaveSeedStream);
+  return boat_ok;
 }
 
 // Resolves the boat reference against the scenario's directory; it must exist.
 void resolve_boat(YamlMap& m, Scenario& s) {
-  if (s.boat.empty()) return;
   const std::string dir = std::filesystem::path(s.file).parent_path().string();
   s.boat_file = resolve_boat_path(s.boat, dir);
   std::error_code ec;
@@ -242,8 +251,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& file_na
   if (parse_yaml(yaml_text, d, root) && check_root_map(root, d)) {
     try {
       YamlMap m(d, root, "", 1, /*required=*/false);
-      read_scenario(m, s);
-      resolve_boat(m, s);
+      if (read_scenario(m, s)) resolve_boat(m, s);
       m.finish();
     } catch (const YAML::Exception& e) {
       d.add(0, "", "", std::string("invalid YAML: ") + e.what());

@@ -138,7 +138,8 @@ bool read_value(YamlDiagnostics& d, const YAML::Node& n, const std::string& path
   double v = 0.0;
   const NumberText t = is_plain_scalar(n) ? parse_double(n.Scalar(), v) : NumberText::not_a_number;
   if (t != NumberText::ok) {
-    d.add(line, path, written(n), t == NumberText::not_a_number ? "must be a number" : "must be a finite number");
+    d.add(line, path, written(n),
+          t == NumberText::not_a_number ? "must be a number" : "must be a finite number");
     return false;
   }
   if (!satisfies(v, rule)) {

@@ -133,7 +133,8 @@ class YamlMap {
   void reject_rest(const std::string& rule);       ///< every key not read yet is an error
   void error(std::string_view key, std::string rule);  ///< at the key's line, with its value
   void problem(std::string rule);                  ///< about this map as a whole
-  std::string path(std::string_view key) const;
+  std::string path(std::string_view key) const;   ///< dotted path of a key of this map
+  const std::string& path() const { return path_; }
   int line(std::string_view key) const;            ///< the key's line, or the map's
   int line() const { return line_; }
   YamlDiagnostics& diagnostics() { return d_; }

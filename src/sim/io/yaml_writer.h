@@ -38,7 +38,9 @@ class YamlWriter {
   void operator()(std::string_view key, double x, Rule = Rule::any()) { emit_number(out_, key, x); }
   void operator()(std::string_view key, int x, Rule = Rule::any());
   void operator()(std::string_view key, bool x);
-  void operator()(std::string_view key, const Vec3& x, Rule = Rule::any()) { emit_numbers(out_, key, x.data(), 3); }
+  void operator()(std::string_view key, const Vec3& x, Rule = Rule::any()) {
+    emit_numbers(out_, key, x.data(), 3);
+  }
   void operator()(std::string_view key, const std::array<double, 6>& x, Rule = Rule::any()) {
     emit_numbers(out_, key, x.data(), x.size());
   }
