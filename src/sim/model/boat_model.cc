@@ -9,14 +9,28 @@
 
 namespace brisa {
 
-void FoilCoefficients::lookup(double alpha_rad, double& cl_out, double& cd_out) const {
-  double x = alpha_rad * (180.0 / kPi);
-  x = std::clamp(x, 0.0, 180.0);
+void SegmentAreaTable::init() {
+  for (int i = 0; i <= kN; ++i) {
+    const double sv = static_cast<double>(i) / kN;
+    const double u = sv * sv;
+    const double root = std::sqrt(std::max(0.0, 2.0 - u));
+    g[static_cast<std::size_t>(i)] = std::acos(1.0 - u) - (1.0 - u) * sv * root;
+    dg[static_cast<std::size_t>(i)] = 4.0 * u * root;
+  }
+}
+
+double SegmentAreaTable::area_ratio(double u) const {
+  if (u <= 0.0) return 0.0;
+  if (u >= 1.0) return g[kN];
+  const double x = std::sqrt(u) * kN;
   int i = static_cast<int>(x);
-  if (i >= kN - 1) i = kN - 2;
-  const double f = x - i;
-  cl_out = cl[i] + f * (cl[i + 1] - cl[i]);
-  cd_out = cd[i] + f * (cd[i + 1] - cd[i]);
+  if (i >= kN) i = kN - 1;
+  const double t = x - i, t2 = t * t, t3 = t2 * t;
+  const double w = 1.0 / kN;
+  const auto k = static_cast<std::size_t>(i);
+  // cubic Hermite basis
+  return (2 * t3 - 3 * t2 + 1) * g[k] + (t3 - 2 * t2 + t) * w * dg[k] + (-2 * t3 + 3 * t2) * g[k + 1] +
+         (t3 - t2) * w * dg[k + 1];
 }
 
 double BoatModel::thrust(int level) const {
@@ -142,6 +156,7 @@ BoatModel compile_boat_model(const BoatParams& p, const std::string& file) {
   m.gravity = h.gravity_mps2;
   m.rho_water = h.water_density_kgm3;
   m.rho_g_water = h.water_density_kgm3 * h.gravity_mps2;
+  m.segment.init();
 
   m.sail = make_foil(p.sail.foil);
   m.rudder = make_foil(p.rudder.foil);

@@ -17,7 +17,28 @@ struct FoilCoefficients {
   std::array<double, kN> cl{};
   std::array<double, kN> cd{};
   /// Linear interpolation at angle of attack alpha [rad], 0 <= alpha <= pi.
-  void lookup(double alpha_rad, double& cl_out, double& cd_out) const;
+  void lookup(double alpha_rad, double& cl_out, double& cd_out) const {
+    double x = alpha_rad * (180.0 / 3.14159265358979323846);
+    x = x < 0.0 ? 0.0 : (x > 180.0 ? 180.0 : x);
+    int i = static_cast<int>(x);
+    if (i > kN - 2) i = kN - 2;
+    const double f = x - i;
+    const auto k = static_cast<std::size_t>(i);
+    cl_out = cl[k] + f * (cl[k + 1] - cl[k]);
+    cd_out = cd[k] + f * (cd[k + 1] - cd[k]);
+  }
+};
+
+/// Dimensionless circular-segment area A(h)/R^2 tabulated over s = sqrt(h/R)
+/// (a smooth function of s, ~ (4 sqrt 2 / 3) s^3 near 0), cubic Hermite with
+/// the exact derivative: |error| < 1e-9 R^2 (tests/sim/physics).
+struct SegmentAreaTable {
+  static constexpr int kN = 64;
+  std::array<double, kN + 1> g{};   ///< A/R^2 at s_i = i/kN
+  std::array<double, kN + 1> dg{};  ///< d(A/R^2)/ds at s_i
+  void init();
+  /// A/R^2 for immersion ratio u = h/R (clamped to [0, 1]).
+  double area_ratio(double u) const;
 };
 
 struct Foil {
@@ -52,6 +73,7 @@ struct BoatModel {
   double strip_length_m = 0.0;
   double strip_radius_m = 0.0;
   double rho_g_water = 0.0;  ///< rho_w g [N/m^3]
+  SegmentAreaTable segment;
   double gravity = 9.81;
   double rho_water = 997.0;
 

@@ -13,12 +13,15 @@
 
 namespace brisa {
 
-/// Water surface under the hull for one step: surface jets at the strip
-/// points and the origin, and orbital velocities at the underwater foils,
-/// evaluated once at the step start and expanded to first order inside it
-/// (zeta(p, t) ~ zeta0 + grad zeta (p - p0) + zeta_t (t - t0)).
-struct SurfaceCache {
-  bool valid = false;
+/// Environment terms that are costly and smooth over one step, evaluated at
+/// the step start and expanded to first order inside it: the water surface
+/// (zeta(p, t) ~ zeta0 + grad zeta (p - p0) + zeta_t (t - t0)) at the strips
+/// and the origin, the orbital velocities at the underwater foils (held),
+/// and the wind-shear factor at the sail's centre of effort
+/// (f(h) ~ f(h0) (1 + alpha (h - h0) / h0)).
+struct StepCache {
+  bool valid = false;   ///< surface part filled (waves present)
+  double shear_h0 = 1.0, shear_f0 = 1.0;
   double t0 = 0.0;
   std::array<Vec2, BoatModel::kMaxStrips> p0{};
   std::array<SurfaceJet, BoatModel::kMaxStrips> jet{};
@@ -28,12 +31,12 @@ struct SurfaceCache {
   Vec3 orbital_keel_n = Vec3::Zero();
 };
 
-/// Fills the cache for state s (no-op in calm water).
-void prepare_surface(const BoatModel& m, const World& w, const BoatState& s, SurfaceCache& c);
+/// Fills the cache for state s.
+void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, StepCache& c);
 
 /// Computes all forces and the state derivative at state s. With cache ==
-/// nullptr the surface is evaluated exactly (slower; tests, logging).
-void forward(const BoatModel& m, const World& w, const BoatState& s, const SurfaceCache* cache,
+/// nullptr the environment is evaluated exactly (slower; tests, logging).
+void forward(const BoatModel& m, const World& w, const BoatState& s, const StepCache* cache,
              StepData& d);
 
 }  // namespace brisa

@@ -16,7 +16,8 @@ double segment_area(double r, double h) {
 double strip_buoyancy(const BoatModel& m, double axis_depth_m) {
   const double h = m.strip_radius_m + axis_depth_m;
   if (h <= 0.0) return 0.0;
-  return m.rho_g_water * m.strip_length_m * segment_area(m.strip_radius_m, h);
+  const double r = m.strip_radius_m;
+  return m.rho_g_water * m.strip_length_m * r * r * m.segment.area_ratio(h / r);
 }
 
 Vec3 hydrostatic_residual(const BoatModel& m, double z, double phi, double theta) {

@@ -1,0 +1,33 @@
+#include "core/fast_atan.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/rng.h"
+
+namespace brisa {
+namespace {
+
+TEST(FastAtan, MatchesStdAtan2Everywhere) {
+  Rng rng(7);
+  double worst = 0.0;
+  for (int i = 0; i < 200000; ++i) {
+    const double y = rng.uniform(-10.0, 10.0), x = rng.uniform(-10.0, 10.0);
+    worst = std::max(worst, std::abs(fast_atan2(y, x) - std::atan2(y, x)));
+  }
+  EXPECT_LT(worst, 1e-11);
+}
+
+TEST(FastAtan, AxesAndQuadrants) {
+  EXPECT_DOUBLE_EQ(fast_atan2(0.0, 1.0), 0.0);
+  EXPECT_NEAR(fast_atan2(1.0, 0.0), M_PI / 2, 1e-15);
+  EXPECT_NEAR(fast_atan2(-1.0, 0.0), -M_PI / 2, 1e-15);
+  EXPECT_NEAR(fast_atan2(0.0, -1.0), M_PI, 1e-15);
+  EXPECT_NEAR(fast_atan2(1.0, 1.0), M_PI / 4, 1e-15);
+  EXPECT_NEAR(fast_atan2(-1.0, -1.0), -3 * M_PI / 4, 1e-15);
+  EXPECT_EQ(fast_atan2(0.0, 0.0), 0.0);
+}
+
+}  // namespace
+}  // namespace brisa
