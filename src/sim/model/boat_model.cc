@@ -20,7 +20,7 @@ void SegmentAreaTable::init() {
 }
 
 double SegmentAreaTable::area_ratio(double u) const {
-  if (u <= 0.0) return 0.0;
+  if (!(u > 0.0)) return 0.0;  // also NaN
   if (u >= 1.0) return g[kN];
   const double x = std::sqrt(u) * kN;
   int i = static_cast<int>(x);

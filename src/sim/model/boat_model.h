@@ -19,7 +19,7 @@ struct FoilCoefficients {
   /// Linear interpolation at angle of attack alpha [rad], 0 <= alpha <= pi.
   void lookup(double alpha_rad, double& cl_out, double& cd_out) const {
     double x = alpha_rad * (180.0 / 3.14159265358979323846);
-    x = x < 0.0 ? 0.0 : (x > 180.0 ? 180.0 : x);
+    x = x > 0.0 ? (x < 180.0 ? x : 180.0) : 0.0;  // NaN -> 0 (never index out of range)
     int i = static_cast<int>(x);
     if (i > kN - 2) i = kN - 2;
     const double f = x - i;
@@ -31,9 +31,9 @@ struct FoilCoefficients {
 
 /// Dimensionless circular-segment area A(h)/R^2 tabulated over s = sqrt(h/R)
 /// (a smooth function of s, ~ (4 sqrt 2 / 3) s^3 near 0), cubic Hermite with
-/// the exact derivative: |error| < 1e-9 R^2 (tests/sim/physics).
+/// the exact derivative: |error| < 2e-9 R^2 (tests/sim/physics).
 struct SegmentAreaTable {
-  static constexpr int kN = 64;
+  static constexpr int kN = 128;
   std::array<double, kN + 1> g{};   ///< A/R^2 at s_i = i/kN
   std::array<double, kN + 1> dg{};  ///< d(A/R^2)/ds at s_i
   void init();

@@ -54,6 +54,10 @@ bool state_ok(const BoatState& s, const DivergenceLimits& lim) {
 void step(const BoatModel& m, const World& w, const Actuation& a, double dt, BoatState& s,
           StepData& d) {
   if (s.diverged) return;
+  if (!state_ok(s)) {  // bad state handed in: flag it, never evaluate it
+    s.diverged = true;
+    return;
+  }
   const BoatState start = s;
   apply_actuators(m, a, dt, s);
 

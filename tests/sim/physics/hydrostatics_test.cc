@@ -1,0 +1,61 @@
+#include "sim/physics/hydrostatics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/units.h"
+#include "support/eboat.h"
+
+namespace brisa {
+namespace {
+
+using testing::eboat;
+
+TEST(Hydrostatics, SegmentAreaLimits) {
+  EXPECT_DOUBLE_EQ(segment_area(0.4, 0.0), 0.0);
+  EXPECT_NEAR(segment_area(0.4, 0.4), 0.5 * kPi * 0.16, 1e-12);  // half disc
+}
+
+TEST(Hydrostatics, TabulatedAreaMatchesExactFormula) {
+  const BoatModel& m = eboat();
+  double worst = 0.0;
+  for (int i = 0; i <= 10000; ++i) {
+    const double u = i / 10000.0;
+    worst = std::max(worst, std::abs(m.segment.area_ratio(u) - segment_area(1.0, u)));
+  }
+  EXPECT_LT(worst, 2e-9);
+}
+
+TEST(Hydrostatics, MaxStripForceMatchesSpec) {
+  // spec §2.2: 0.2513 m^2 x 1.2 m x g x 997 per fully immersed strip (2951 N at g = 9.815)
+  EXPECT_NEAR(strip_buoyancy(eboat(), 0.0), 0.5 * kPi * 0.16 * 1.2 * 9.81 * 997.0, 1e-6);
+  EXPECT_EQ(strip_buoyancy(eboat(), -0.4), 0.0);
+}
+
+TEST(Hydrostatics, EquilibriumBalancesWeightAndFloatsLevel) {
+  const BoatModel& m = eboat();
+  const Vec3 eq = hydrostatic_equilibrium(m);
+  const Vec3 r = hydrostatic_residual(m, eq[0], eq[1], eq[2]);
+  EXPECT_LT(r.norm(), 1e-6 * m.mass_kg * m.gravity);
+  EXPECT_LT(std::abs(rad2deg(eq[1])), 0.1);
+  EXPECT_LT(std::abs(rad2deg(eq[2])), 0.1);
+}
+
+TEST(Hydrostatics, HeelProducesARightingMoment) {
+  const BoatModel& m = eboat();
+  const Vec3 eq = hydrostatic_equilibrium(m);
+  for (double deg : {5.0, 20.0, 45.0, 70.0}) {
+    const double k = hydrostatic_residual(m, eq[0], deg2rad(deg), eq[2])[1];
+    EXPECT_LT(k, 0.0) << deg << " deg";  // starboard down -> moment to port (negative K)
+  }
+}
+
+TEST(Hydrostatics, BowDownProducesAPitchUpMoment) {
+  const BoatModel& m = eboat();
+  const Vec3 eq = hydrostatic_equilibrium(m);
+  EXPECT_GT(hydrostatic_residual(m, eq[0], eq[1], deg2rad(-3.0))[2], 0.0);
+}
+
+}  // namespace
+}  // namespace brisa

@@ -1,0 +1,103 @@
+#include "sim/physics/step.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "core/units.h"
+#include "sim/physics/hull.h"
+#include "support/eboat.h"
+
+namespace brisa {
+namespace {
+
+using testing::eboat;
+using testing::wind_world;
+
+TEST(Step, NonFiniteStateIsFlaggedNotCrashed) {
+  Simulator sim(eboat(), World{});
+  BoatState s = initial_state(eboat(), {}, 0);
+  s.nu[0] = std::numeric_limits<double>::quiet_NaN();
+  sim.reset(s);
+  sim.step({});
+  EXPECT_TRUE(sim.state().diverged);
+  const double t = sim.state().time_s;
+  sim.step({});  // a diverged state no longer advances
+  EXPECT_EQ(sim.state().time_s, t);
+}
+
+TEST(Step, AStepThatBlowsUpIsFlaggedAndTheLastFiniteStateKept) {
+  // dt = 5 s is far beyond RK4's stability for the 0.7 s heave period
+  Simulator sim(eboat(), World{}, 5.0);
+  BoatState s = initial_state(eboat(), {}, 0);
+  s.eta[2] -= 0.2;
+  sim.reset(s);
+  for (int i = 0; i < 20 && !sim.state().diverged; ++i) sim.step({});
+  EXPECT_TRUE(sim.state().diverged);
+  EXPECT_TRUE(state_ok(sim.state()));  // restored, finite and in bounds
+}
+
+TEST(Step, OutOfBoundsInputIsFlagged) {
+  Simulator sim(eboat(), World{});
+  BoatState s = initial_state(eboat(), {}, 0);
+  s.nu[5] = 1e6;  // absurd yaw rate
+  sim.reset(s);
+  sim.step({});
+  EXPECT_TRUE(sim.state().diverged);
+}
+
+TEST(Step, SameInputsGiveSameBits) {
+  auto final_state = [] {
+    Simulator sim(eboat(), wind_world(12.0, 70.0));
+    sim.reset(initial_state(eboat(), {}, 5));
+    Actuation a;
+    a.sheet_rad = deg2rad(40.0);
+    for (int i = 0; i < 2000; ++i) {
+      a.rudder_rad = 0.2 * std::sin(0.01 * i);
+      sim.step(a);
+    }
+    return sim.state();
+  };
+  const BoatState a = final_state(), b = final_state();
+  EXPECT_EQ(std::memcmp(a.eta.data(), b.eta.data(), sizeof(double) * 6), 0);
+  EXPECT_EQ(std::memcmp(a.nu.data(), b.nu.data(), sizeof(double) * 6), 0);
+}
+
+TEST(Step, BoomStaysWithinTheSheetLimit) {
+  Simulator sim(eboat(), wind_world(12.0, 90.0));
+  sim.reset(initial_state(eboat(), {}, 0));
+  Actuation a;
+  a.sheet_rad = deg2rad(30.0);
+  double worst = 0.0;
+  for (int i = 0; i < 3000; ++i) {
+    sim.step(a);
+    worst = std::max(worst, std::abs(sim.state().boom_rad) - sim.state().sheet_limit_rad);
+  }
+  EXPECT_LE(worst, 1e-12);
+  // beam wind from starboard blows the boom out to port, against the sheet
+  EXPECT_NEAR(sim.state().boom_rad, -deg2rad(30.0), 1e-9);
+}
+
+TEST(Step, FreeRigidBodyConservesKineticEnergy) {
+  // no water, no air, no gravity: (M_RB + M_A) nu_dot = -C nu conserves 0.5 nu' M nu
+  BoatModel m = eboat();
+  m.gravity = 0.0;
+  m.rho_g_water = 0.0;
+  m.d_lin.setZero();
+  m.d_quad.setZero();
+  m.sail.half_rho_area = m.rudder.half_rho_area = m.keel.half_rho_area = 0.0;
+  m.boom_damping = 0.0;
+  const Mat6 mm = m.m_rb + m.m_a;
+  BoatState s = initial_state(m, {}, 0);
+  s.eta[2] = -10.0;
+  s.nu << 1.0, 0.3, -0.2, 0.4, -0.3, 0.6;
+  const double e0 = 0.5 * s.nu.dot(mm * s.nu);
+  StepData d;
+  for (int i = 0; i < 1000; ++i) step(m, World{}, {}, 0.01, s, d);
+  EXPECT_NEAR(0.5 * s.nu.dot(mm * s.nu), e0, 1e-6 * e0);
+}
+
+}  // namespace
+}  // namespace brisa
