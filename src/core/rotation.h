@@ -16,10 +16,10 @@ inline Mat3 skew(const Vec3& a) {
   return s;
 }
 
-/// R_nb(Theta) = Rz(psi) Ry(theta) Rx(phi) (Fossen 2021, Eq. 2.18).
+/// R_nb(Theta) = Rz(psi) Ry(theta) Rx(phi) (Fossen 2021, Ch. 2).
 Mat3 rzyx(double phi, double theta, double psi);
 
-/// T(Theta) with Theta_dot = T(Theta) omega_b (Fossen 2021, Eq. 2.28).
+/// T(Theta) with Theta_dot = T(Theta) omega_b (Fossen 2021, Ch. 2).
 /// Singular at theta = +-90 deg; callers keep |theta| away from it.
 Mat3 tzyx(double phi, double theta);
 

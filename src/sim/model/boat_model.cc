@@ -121,7 +121,7 @@ BoatModel compile_boat_model(const BoatParams& p, const std::string& file) {
   m.r_g = first_moment / mass;
   m.inertia_o = inertia_o;
 
-  // M_RB about the origin (Fossen 2021, Eq. 3.44)
+  // M_RB about the origin (Fossen 2021, Ch. 3)
   const Mat3 s_rg = skew(m.r_g);
   m.m_rb.setZero();
   m.m_rb.topLeftCorner<3, 3>() = mass * Mat3::Identity();

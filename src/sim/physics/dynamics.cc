@@ -36,7 +36,7 @@ inline Vec3 boom_direction(double boom_rad) {
   return {-b.cos, b.sin, 0.0};
 }
 
-// Rzyx and Tzyx (Fossen 2021, Eqs. 2.18, 2.28) from fast sines and cosines.
+// Rzyx and Tzyx (Fossen 2021, Ch. 2) from fast sines and cosines.
 void fast_attitude(const Vec6& eta, Mat3& R, Mat3& T) {
   const SinCos a = fast_sincos(eta[3]), b = fast_sincos(eta[4]), c = fast_sincos(eta[5]);
   const double cphi = a.cos, sphi = a.sin, cth = b.cos, sth = b.sin, cpsi = c.cos, spsi = c.sin;
@@ -88,14 +88,14 @@ void forward(const BoatModel& m, const World& w, const BoatState& s, const StepC
   const double t = s.time_s;
   const bool waves = w.waves.n > 0;
 
-  // kinematics: eta_dot = J(eta) nu (Fossen 2021, Eq. 2.53)
+  // kinematics: eta_dot = J(eta) nu (Fossen 2021, Ch. 2)
   fast_attitude(s.eta, d.R, d.T);
   const Mat3& R = d.R;
   const Vec3 down_b = R.row(2).transpose();  // NED z axis in body axes
   d.eta_dot.head<3>() = R * v;
   d.eta_dot.tail<3>() = d.T * omega;
 
-  // relative velocity nu_r = nu - nu_c (irrotational current, Fossen 2021 §10.3)
+  // relative velocity nu_r = nu - nu_c (irrotational current, Fossen 2021, Ch. 10)
   const Vec3 v_c = R.transpose() * w.current.velocity_n;
   d.nu_r.head<3>() = v - v_c;
   d.nu_r.tail<3>() = omega;

@@ -1,5 +1,5 @@
 // The forward stage: every force of paper Eq. 1 for one state, and the
-// accelerations from (M_RB + M_A) nu_dot = tau (Fossen 2021, Eq. 6.3 form,
+// accelerations from (M_RB + M_A) nu_dot = tau (Fossen 2021, Ch. 6,
 // mass matrix on the left side).
 #pragma once
 

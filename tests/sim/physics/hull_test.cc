@@ -17,7 +17,7 @@ Vec6 random_nu(Rng& r) {
 }
 
 TEST(Hull, CoriolisTermsDoNoWork) {
-  // C(nu) is skew-symmetric (Fossen 2021, Property 3.2): nu' C(nu) nu = 0
+  // C(nu) is skew-symmetric (Fossen 2021, Ch. 3): nu' C(nu) nu = 0
   Rng r(3);
   for (int i = 0; i < 100; ++i) {
     const Vec6 nu = random_nu(r);
