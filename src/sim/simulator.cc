@@ -18,6 +18,6 @@ BoatState initial_state(const BoatModel& m, const StartPose& pose, std::uint64_t
 Simulator::Simulator(const BoatModel& model, World world, double dt_s)
     : model_(&model), world_(std::move(world)), dt_(dt_s) {}
 
-void Simulator::refresh_data() { forward(*model_, world_, state_, nullptr, data_); }
+void Simulator::refresh_data() { forward(*model_, world_, state_, data_); }
 
 }  // namespace brisa

@@ -13,30 +13,34 @@
 
 namespace brisa {
 
-/// Environment terms that are costly and smooth over one step, evaluated at
-/// the step start and expanded to first order inside it: the water surface
-/// (zeta(p, t) ~ zeta0 + grad zeta (p - p0) + zeta_t (t - t0)) at the strips
-/// and the origin, the orbital velocities at the underwater foils (held),
-/// and the wind-shear factor at the sail's centre of effort
-/// (f(h) ~ f(h0) (1 + alpha (h - h0) / h0)).
+/// Per-step constants and environment terms that are costly and smooth over
+/// one step, evaluated at the step start and expanded to first order inside
+/// it: the water surface at the strips (zeta(p, t) ~ zeta0 + grad zeta
+/// (p - p0) + zeta_t (t - t0)), the water velocity at the underwater foils
+/// (current + orbital velocity, held), and the wind-shear factor at the
+/// sail's centre of effort (f(h) ~ f(h0) (1 + alpha (h - h0) / h0)). At the
+/// state it was prepared for, every expansion is exact.
 struct StepCache {
-  bool valid = false;   ///< surface part filled (waves present)
-  double shear_h0 = 1.0, shear_f0 = 1.0;
+  bool surface = false;  ///< waves present: jets filled
   double t0 = 0.0;
   std::array<Vec2, BoatModel::kMaxStrips> p0{};
   std::array<SurfaceJet, BoatModel::kMaxStrips> jet{};
-  Vec2 origin_p0 = Vec2::Zero();
-  SurfaceJet origin_jet;
-  Vec3 orbital_rudder_n = Vec3::Zero();
-  Vec3 orbital_keel_n = Vec3::Zero();
+  double shear_h0 = 1.0, shear_f0 = 1.0;
+  Vec3 water_rudder_n = Vec3::Zero();  ///< current + orbital velocity at the rudder (NED)
+  Vec3 water_keel_n = Vec3::Zero();
+  double rudder_cx = -1.0, rudder_cy = 0.0;  ///< rudder chord (the angle is fixed over a step)
+  Vec6 propeller = Vec6::Zero();             ///< thrust wrench (the level is fixed over a step)
 };
 
 /// Fills the cache for state s.
 void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, StepCache& c);
 
-/// Computes all forces and the state derivative at state s. With cache ==
-/// nullptr the environment is evaluated exactly (slower; tests, logging).
-void forward(const BoatModel& m, const World& w, const BoatState& s, const StepCache* cache,
+/// Computes all forces and the state derivative at state s with the cache
+/// of the current step.
+void forward(const BoatModel& m, const World& w, const BoatState& s, const StepCache& cache,
              StepData& d);
+
+/// Same, exact at s (prepares a cache for s itself): logging and tests.
+void forward(const BoatModel& m, const World& w, const BoatState& s, StepData& d);
 
 }  // namespace brisa

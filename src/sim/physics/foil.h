@@ -1,7 +1,11 @@
-// Generic lift/drag of a foil (paper Eqs. 4-5), shared by sail, rudder, keel.
+// Generic lift/drag of a foil (paper Eqs. 4-5), shared by sail, rudder and
+// keel. All three have a vertical span in the body frame (mast, rudder
+// stock, keel fin), so the section plane is the body x-y plane: only the
+// flow in that plane acts (the natural de-powering of a heeled sail), and
+// the routine works in 2-D, with one square root and no division besides
+// the angle's.
 #pragma once
 
-#include <algorithm>
 #include <cmath>
 
 #include "core/fast_atan.h"
@@ -12,50 +16,35 @@
 namespace brisa {
 
 /// Lift and drag of `foil` in the apparent flow `flow` (fluid velocity
-/// relative to the foil, where the fluid goes) at its centre of pressure.
-/// chord: unit vector leading -> trailing edge; span: unit vector along the
-/// span. Only the flow in the section plane (perpendicular to the span)
-/// acts. alpha = angle(flow, chord) in 0..pi; drag along the flow; lift
-/// perpendicular to it, rotated from the flow toward the side the flow
-/// pushes the foil to, so C_L(alpha) > 0 pushes that way for alpha < 90 deg.
-/// Writes flow, speed, alpha, C_L, C_D and force into out (point untouched).
-/// Inline: the three foils of a step are independent, and inlining lets the
-/// CPU overlap their divide/sqrt latency chains.
-inline void foil_force(const Foil& foil, const Vec3& chord, const Vec3& span, const Vec3& flow,
-                FoilData& out) {
-  // flow in the section plane
-  const Vec3 v = flow - flow.dot(span) * span;
-  const double v2 = v.squaredNorm();
-  out.flow = v;
+/// relative to the foil, where the fluid goes; body frame) at its centre of
+/// pressure. (cx, cy): unit chord, leading -> trailing edge, in the body
+/// x-y plane. alpha = angle(flow, chord) in 0..pi; drag along the flow; lift
+/// perpendicular to it, rotated from the flow toward the side the flow pushes
+/// the foil to, so C_L(alpha) > 0 pushes that way for alpha < 90 deg.
+/// Writes flow (section plane), speed, alpha, C_L, C_D and force into out.
+inline void foil_force(const Foil& foil, double cx, double cy, const Vec3& flow, FoilData& out) {
+  const double vx = flow.x(), vy = flow.y();
+  const double v2 = vx * vx + vy * vy;
+  out.flow = Vec3(vx, vy, 0.0);
   if (v2 < 1e-12) {
-    out.speed_mps = 0.0;
-    out.alpha_rad = 0.0;
-    out.cl = out.cd = 0.0;
+    out.speed_mps = out.alpha_rad = out.cl = out.cd = 0.0;
     out.force.setZero();
     return;
   }
-  const double speed = std::sqrt(v2);
-  const Vec3 e_d = v * (1.0 / speed);  // drag direction
-  const double cos_a = std::clamp(chord.dot(e_d), -1.0, 1.0);
-  // normal pointing to the side the flow pushes toward
-  Vec3 n = span.cross(chord);
-  double sin_a = n.dot(e_d);
-  if (sin_a < 0.0) {
-    n = -n;
-    sin_a = -sin_a;
-  }
-  // lift: e_d rotated by +90 deg in the chord -> n sense
-  const Vec3 e_l = cos_a * n - sin_a * chord;
-  const double alpha = fast_atan2(sin_a, cos_a);
+  const double cross = cx * vy - cy * vx;  // chord x flow (z): the side of the flow
+  const double dot = cx * vx + cy * vy;
+  const double alpha = fast_atan2(std::abs(cross), dot);
   double cl, cd;
   foil.coeffs.lookup(alpha, cl, cd);
-  const double q = foil.half_rho_area * v2;  // 0.5 rho A V^2 (Eqs. 4-5)
+  const double speed = std::sqrt(v2);
+  // F = 0.5 rho A V^2 (C_L e_L + C_D e_D), e_D = V/|V|, e_L = +-rot90(e_D)
+  const double k = foil.half_rho_area * speed;
+  const double lift = cross < 0.0 ? -cl : cl;
   out.speed_mps = speed;
   out.alpha_rad = alpha;
   out.cl = cl;
   out.cd = cd;
-  out.force = q * (cl * e_l + cd * e_d);
+  out.force = Vec3(k * (cd * vx - lift * vy), k * (cd * vy + lift * vx), 0.0);
 }
-
 
 }  // namespace brisa

@@ -26,7 +26,7 @@ void pin_boom(const BoatState& s, Deriv& k) {
   }
 }
 
-Deriv evaluate(const BoatModel& m, const World& w, const BoatState& s, const StepCache* c,
+Deriv evaluate(const BoatModel& m, const World& w, const BoatState& s, const StepCache& c,
                StepData& d) {
   forward(m, w, s, c, d);
   Deriv k{d.eta_dot, d.nu_dot, s.boom_rate_radps, d.boom_accel};
@@ -61,9 +61,8 @@ void step(const BoatModel& m, const World& w, const Actuation& a, double dt, Boa
   const BoatState start = s;
   apply_actuators(m, a, dt, s);
 
-  StepCache cache;
-  prepare_step_cache(m, w, s, cache);
-  const StepCache* c = &cache;
+  StepCache c;
+  prepare_step_cache(m, w, s, c);
 
   // classic RK4 (actuator positions held over the step)
   StepData scratch;

@@ -10,12 +10,10 @@ namespace {
 
 using testing::eboat;
 
-const Vec3 kDown(0.0, 0.0, 1.0);
-
 TEST(Foil, KeelAtLeewayPushesAgainstTheSideslip) {
   // boat going ahead and sliding to starboard: water comes from ahead and starboard
   FoilData d;
-  foil_force(eboat().keel, Vec3(-1.0, 0.0, 0.0), kDown, Vec3(-2.0, -0.2, 0.0), d);
+  foil_force(eboat().keel, -1.0, 0.0, Vec3(-2.0, -0.2, 0.0), d);
   EXPECT_LT(d.force.y(), 0.0);  // lateral resistance to port
   EXPECT_NEAR(rad2deg(d.alpha_rad), rad2deg(std::atan2(0.2, 2.0)), 1e-6);
   EXPECT_GT(d.cl, 0.0);
@@ -25,7 +23,7 @@ TEST(Foil, PositiveRudderPushesSternToPort) {
   // trailing edge to starboard (+20 deg), boat ahead at 2 m/s
   const double a = deg2rad(20.0);
   FoilData d;
-  foil_force(eboat().rudder, Vec3(-std::cos(a), std::sin(a), 0.0), kDown, Vec3(-2.0, 0.0, 0.0), d);
+  foil_force(eboat().rudder, -std::cos(a), std::sin(a), Vec3(-2.0, 0.0, 0.0), d);
   EXPECT_LT(d.force.y(), 0.0);  // stern to port -> bow to starboard
   EXPECT_LT(d.force.x(), 0.0);  // drag astern
   EXPECT_NEAR(rad2deg(d.alpha_rad), 20.0, 1e-9);
@@ -36,7 +34,7 @@ TEST(Foil, MagnitudeFollowsPaperEqs4And5) {
   const Foil& f = eboat().keel;
   const double a = deg2rad(10.0), v = 1.5;
   FoilData d;
-  foil_force(f, Vec3(-1.0, 0.0, 0.0), kDown, v * Vec3(-std::cos(a), -std::sin(a), 0.0), d);
+  foil_force(f, -1.0, 0.0, v * Vec3(-std::cos(a), -std::sin(a), 0.0), d);
   const double q = 0.5 * 997.0 * 0.23779 * v * v;
   const Vec3 e_d = d.flow.normalized();
   EXPECT_NEAR(d.force.dot(e_d), q * 0.1064, 1e-9);  // C_D(10 deg), spec §4.5
@@ -45,7 +43,7 @@ TEST(Foil, MagnitudeFollowsPaperEqs4And5) {
 
 TEST(Foil, SpanwiseFlowDoesNotAct) {
   FoilData d;
-  foil_force(eboat().keel, Vec3(-1.0, 0.0, 0.0), kDown, Vec3(0.0, 0.0, 3.0), d);
+  foil_force(eboat().keel, -1.0, 0.0, Vec3(0.0, 0.0, 3.0), d);
   EXPECT_EQ(d.force.norm(), 0.0);
 }
 
@@ -53,20 +51,35 @@ TEST(Foil, SailCloseHauledDrivesForwardAndHeels) {
   // wind from 45 deg on starboard, boom 15 deg to port (leeward)
   const BoatModel& m = eboat();
   const double b = deg2rad(-15.0);
-  const Vec3 chord(-std::cos(b), std::sin(b), 0.0);
   const Vec3 wind = 6.0 * Vec3(-std::cos(deg2rad(45.0)), -std::sin(deg2rad(45.0)), 0.0);
   FoilData d;
-  foil_force(m.sail, chord, Vec3(0.0, 0.0, -1.0), wind, d);
+  foil_force(m.sail, -std::cos(b), std::sin(b), wind, d);
   EXPECT_GT(d.force.x(), 0.0);  // drive
   EXPECT_LT(d.force.y(), 0.0);  // pushed to port (leeward)
+}
+
+TEST(Foil, HeeledFlowComponentAlongTheSpanIsIgnored) {
+  // a heeled sail sees part of the wind along its mast: only the deck-plane part acts
+  FoilData flat, tilted;
+  foil_force(eboat().sail, -1.0, 0.0, Vec3(-1.0, -4.0, 0.0), flat);
+  foil_force(eboat().sail, -1.0, 0.0, Vec3(-1.0, -4.0, 2.5), tilted);
+  EXPECT_EQ(flat.force, tilted.force);
+}
+
+TEST(Foil, LiftSideFlipsWithTheFlowSide) {
+  FoilData a, b;
+  foil_force(eboat().keel, -1.0, 0.0, Vec3(-2.0, -0.2, 0.0), a);
+  foil_force(eboat().keel, -1.0, 0.0, Vec3(-2.0, 0.2, 0.0), b);
+  EXPECT_NEAR(a.force.y(), -b.force.y(), 1e-12);
+  EXPECT_NEAR(a.force.x(), b.force.x(), 1e-12);
 }
 
 TEST(Foil, ForceIsContinuousThroughNinetyDegrees) {
   FoilData lo, hi;
   const Foil& f = eboat().keel;
   const double e = 1e-7;
-  foil_force(f, Vec3(-1.0, 0.0, 0.0), kDown, Vec3(-std::cos(kPi / 2 - e), -std::sin(kPi / 2 - e), 0.0), lo);
-  foil_force(f, Vec3(-1.0, 0.0, 0.0), kDown, Vec3(-std::cos(kPi / 2 + e), -std::sin(kPi / 2 + e), 0.0), hi);
+  foil_force(f, -1.0, 0.0, Vec3(-std::cos(kPi / 2 - e), -std::sin(kPi / 2 - e), 0.0), lo);
+  foil_force(f, -1.0, 0.0, Vec3(-std::cos(kPi / 2 + e), -std::sin(kPi / 2 + e), 0.0), hi);
   EXPECT_NEAR((lo.force - hi.force).norm(), 0.0, 1e-4);
 }
 
