@@ -29,7 +29,7 @@ class Simulator {
 
   void reset(const BoatState& s) { state_ = s; }
   /// Advances one physics step with the given actuator commands.
-  void step(const Actuation& a) { brisa::step(*model_, world_, a, dt_, state_, data_); }
+  void step(const Actuation& a) { brisa::step(*model_, world_, a, dt_, state_, data_, scratch_); }
   /// Recomputes StepData for the current state (exact surface), e.g. for logging.
   void refresh_data();
 
@@ -47,6 +47,7 @@ class Simulator {
   double dt_;
   BoatState state_;
   StepData data_;
+  StepData scratch_;
 };
 
 }  // namespace brisa

@@ -19,19 +19,6 @@ void SegmentAreaTable::init() {
   }
 }
 
-double SegmentAreaTable::area_ratio(double u) const {
-  if (!(u > 0.0)) return 0.0;  // also NaN
-  if (u >= 1.0) return g[kN];
-  const double x = std::sqrt(u) * kN;
-  int i = static_cast<int>(x);
-  if (i >= kN) i = kN - 1;
-  const double t = x - i, t2 = t * t, t3 = t2 * t;
-  const double w = 1.0 / kN;
-  const auto k = static_cast<std::size_t>(i);
-  // cubic Hermite basis
-  return (2 * t3 - 3 * t2 + 1) * g[k] + (t3 - 2 * t2 + t) * w * dg[k] + (-2 * t3 + 3 * t2) * g[k + 1] +
-         (t3 - t2) * w * dg[k + 1];
-}
 
 double BoatModel::thrust(int level) const {
   level = std::clamp(level, -propeller_max_level, propeller_max_level);

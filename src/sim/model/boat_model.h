@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <string>
 
 #include "core/types.h"
@@ -38,7 +39,19 @@ struct SegmentAreaTable {
   std::array<double, kN + 1> dg{};  ///< d(A/R^2)/ds at s_i
   void init();
   /// A/R^2 for immersion ratio u = h/R (clamped to [0, 1]).
-  double area_ratio(double u) const;
+  double area_ratio(double u) const {
+    if (!(u > 0.0)) return 0.0;  // also NaN
+    if (u >= 1.0) return g[kN];
+    const double x = std::sqrt(u) * kN;
+    int i = static_cast<int>(x);
+    if (i >= kN) i = kN - 1;
+    const double t = x - i, t2 = t * t, t3 = t2 * t;
+    constexpr double w = 1.0 / kN;
+    const auto k = static_cast<std::size_t>(i);
+    // cubic Hermite basis
+    return (2 * t3 - 3 * t2 + 1) * g[k] + (t3 - 2 * t2 + t) * w * dg[k] + (-2 * t3 + 3 * t2) * g[k + 1] +
+           (t3 - t2) * w * dg[k + 1];
+  }
 };
 
 struct Foil {

@@ -50,7 +50,8 @@ double sail_ce_height(const BoatModel& m, const BoatState& s, const Mat3& R) {
 }  // namespace
 
 void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, StepCache& c) {
-  const Mat3 R = rzyx(s.eta[3], s.eta[4], s.eta[5]);
+  Mat3 R, T;
+  fast_attitude(s.eta, R, T);
   c.t0 = s.time_s;
   c.shear_h0 = std::max(sail_ce_height(m, s, R), WindField::kMinHeight);
   c.shear_f0 = w.wind.shear_factor(c.shear_h0);

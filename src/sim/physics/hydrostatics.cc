@@ -13,12 +13,6 @@ double segment_area(double r, double h) {
   return r * r * std::acos(d / r) - d * std::sqrt(std::max(0.0, 2.0 * r * h - h * h));
 }
 
-double strip_buoyancy(const BoatModel& m, double axis_depth_m) {
-  const double h = m.strip_radius_m + axis_depth_m;
-  if (h <= 0.0) return 0.0;
-  const double r = m.strip_radius_m;
-  return m.rho_g_water * m.strip_length_m * r * r * m.segment.area_ratio(h / r);
-}
 
 Vec3 hydrostatic_residual(const BoatModel& m, double z, double phi, double theta) {
   const Mat3 R = rzyx(phi, theta, 0.0);

@@ -17,7 +17,10 @@ double segment_area(double r, double h);
 
 /// Buoyancy [N] of one strip whose axis is `axis_depth_m` below the surface
 /// (negative: above it): rho g (L/N) A(R, clamp(R + axis_depth, 0, R)).
-double strip_buoyancy(const BoatModel& m, double axis_depth_m);
+inline double strip_buoyancy(const BoatModel& m, double axis_depth_m) {
+  const double r = m.strip_radius_m;
+  return m.rho_g_water * m.strip_length_m * r * r * m.segment.area_ratio((r + axis_depth_m) / r);
+}
 
 /// Calm-water equilibrium of the free-floating boat at rest: the body-origin
 /// depth z [m] and roll, pitch [rad] where buoyancy balances weight in

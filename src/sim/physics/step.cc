@@ -47,12 +47,19 @@ bool state_ok(const BoatState& s, const DivergenceLimits& lim) {
   if (!s.eta.allFinite() || !s.nu.allFinite() || !std::isfinite(s.boom_rad) ||
       !std::isfinite(s.boom_rate_radps))
     return false;
-  return s.nu.head<3>().norm() < lim.max_speed_mps && s.nu.tail<3>().norm() < lim.max_rate_radps &&
+  return s.nu.head<3>().squaredNorm() < lim.max_speed_mps * lim.max_speed_mps &&
+         s.nu.tail<3>().squaredNorm() < lim.max_rate_radps * lim.max_rate_radps &&
          std::abs(s.eta[4]) < lim.max_abs_pitch_rad && std::abs(s.eta[2]) < lim.max_depth_m;
 }
 
 void step(const BoatModel& m, const World& w, const Actuation& a, double dt, BoatState& s,
           StepData& d) {
+  StepData scratch;
+  step(m, w, a, dt, s, d, scratch);
+}
+
+void step(const BoatModel& m, const World& w, const Actuation& a, double dt, BoatState& s,
+          StepData& d, StepData& scratch) {
   if (s.diverged) return;
   if (!state_ok(s)) {  // bad state handed in: flag it, never evaluate it
     s.diverged = true;
@@ -65,7 +72,6 @@ void step(const BoatModel& m, const World& w, const Actuation& a, double dt, Boa
   prepare_step_cache(m, w, s, c);
 
   // classic RK4 (actuator positions held over the step)
-  StepData scratch;
   BoatState x = s;
   const Deriv k1 = evaluate(m, w, s, c, d);
   advance(s, k1, 0.5 * dt, x);
