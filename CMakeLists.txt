@@ -3,26 +3,28 @@ project(brisa VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)  # ISO mode: no implicit FMA contraction (bitwise-stable results)
+set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-# AVX2 when the build machine has it (every x86-64 server of the last decade);
-# never -march=native, so binaries move between machines of one kind.
-option(BRISA_AVX2 "Compile with -mavx2 (auto-detected)" ON)
+# AVX2 + FMA when the build machine has them (every x86-64 server of the
+# last decade); never -march=native, so binaries move between machines of
+# one kind. FMA contraction is on: results are bit-identical run to run and
+# across thread counts for one binary (docs/performance.md).
+option(BRISA_AVX2 "Compile with -mavx2 -mfma (auto-detected)" ON)
 if(BRISA_AVX2 AND EXISTS /proc/cpuinfo)
   file(READ /proc/cpuinfo _cpuinfo)
-  if(NOT _cpuinfo MATCHES "avx2")
+  if(NOT _cpuinfo MATCHES "avx2" OR NOT _cpuinfo MATCHES "fma")
     set(BRISA_AVX2 OFF)
   endif()
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(BRISA_AVX2)
-  add_compile_options(-mavx2)
+  add_compile_options(-mavx2 -mfma -ffp-contract=fast)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
