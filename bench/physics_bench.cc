@@ -1,0 +1,51 @@
+// Physics step cost: the E-Boat reference condition of `brisa bench`
+// (sim/bench_condition.h), calm water and Gerstner waves.
+//   brisa_bench --benchmark_filter=BM_Step
+// Argument: number of wave components (0 = calm water).
+#include <benchmark/benchmark.h>
+
+#include "sim/bench_condition.h"
+#include "sim/io/boat_yaml.h"
+
+namespace brisa {
+namespace {
+
+const BoatModel& eboat() {
+  static const BoatModel m = load_boat(resolve_boat_path("eboat", ""));
+  return m;
+}
+
+void BM_Step(benchmark::State& state) {
+  const BoatModel& m = eboat();
+  const BenchCondition c = make_bench_condition(m, static_cast<int>(state.range(0)));
+  Simulator sim(m, c.world, c.dt_s);
+  sim.reset(c.state);
+  long n = 0;
+  for (auto _ : state) {
+    sim.step(c.command);
+    benchmark::DoNotOptimize(sim.state().eta);
+    if (++n == 100000) {  // stay in the reference condition
+      sim.reset(c.state);
+      n = 0;
+    }
+  }
+  if (sim.state().diverged) state.SkipWithError("diverged");
+  state.counters["real_time_factor"] =
+      benchmark::Counter(c.dt_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Step)->Arg(0)->Arg(8)->Arg(16)->ArgName("waves");
+
+void BM_RefreshData(benchmark::State& state) {
+  const BoatModel& m = eboat();
+  const BenchCondition c = make_bench_condition(m, static_cast<int>(state.range(0)));
+  Simulator sim(m, c.world, c.dt_s);
+  sim.reset(c.state);
+  for (auto _ : state) {
+    sim.refresh_data();
+    benchmark::DoNotOptimize(sim.data().tau.total);
+  }
+}
+BENCHMARK(BM_RefreshData)->Arg(0)->Arg(8)->ArgName("waves");
+
+}  // namespace
+}  // namespace brisa

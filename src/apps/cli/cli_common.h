@@ -1,0 +1,32 @@
+// Shared pieces of the `brisa` subcommands: exit codes and error output
+// (ARCHITECTURE.md §10: `brisa: error: ...`; 0 ok, 1 runtime, 2 usage, 3 input).
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "core/error.h"
+
+namespace CLI {
+class App;
+}
+
+namespace brisa::cli {
+
+enum ExitCode : int { kOk = 0, kRuntimeFailure = 1, kUsage = 2, kBadInput = 3 };
+
+/// Prints "brisa: error: <message>" to stderr (one prefix per line).
+void print_error(const std::string& message);
+void print_warning(const std::string& message);
+
+/// Prints every diagnostic of an input error, one a line; returns kBadInput.
+int report_input_error(const InputError& e);
+
+/// A subcommand's action, run after a successful parse; returns the exit code.
+using Action = std::function<int()>;
+
+Action add_sim_command(CLI::App& app);
+Action add_check_command(CLI::App& app);
+Action add_bench_command(CLI::App& app);
+
+}  // namespace brisa::cli

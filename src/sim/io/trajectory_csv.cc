@@ -1,0 +1,150 @@
+#include "sim/io/trajectory_csv.h"
+
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <stdexcept>
+#include <utility>
+
+#include "core/units.h"
+
+namespace brisa {
+
+namespace {
+
+constexpr std::size_t kFlushBytes = 1 << 16;
+constexpr std::size_t kMaxRowBytes = 1 << 14;  // 100+ columns of at most 17 characters
+
+struct ForceColumn {
+  const char* name;
+  Vec6 ForceTerms::*term;
+};
+constexpr ForceColumn kForceColumns[] = {
+    {"gravity", &ForceTerms::gravity},
+    {"buoyancy", &ForceTerms::buoyancy},
+    {"hull_damping", &ForceTerms::hull_damping},
+    {"rigid_body_coriolis", &ForceTerms::rigid_body_coriolis},
+    {"added_mass_coriolis", &ForceTerms::added_mass_coriolis},
+    {"current_inertia", &ForceTerms::current_inertia},
+    {"sail", &ForceTerms::sail},
+    {"rudder", &ForceTerms::rudder},
+    {"keel", &ForceTerms::keel},
+    {"propeller", &ForceTerms::propeller},
+    {"total", &ForceTerms::total},
+};
+constexpr const char* kForceAxes[] = {"_X_n", "_Y_n", "_Z_n", "_K_nm", "_M_nm", "_N_nm"};
+
+// Extras after the contract columns (before strips and force terms).
+constexpr const char* kExtraColumns[] = {"rudder_cmd_deg", "sheet_cmd_deg", "propeller_cmd",
+                                         "waypoints_reached", "sail_aoa_deg", "rudder_aoa_deg",
+                                         "keel_aoa_deg"};
+
+void append_int(std::string& out, long long v) {
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
+}  // namespace
+
+std::array<double, kTrajectoryColumns.size()> contract_values(const TrajectorySample& s) {
+  return {s.t_s,           s.north_m,        s.east_m,       s.down_m,    s.roll_deg,
+          s.pitch_deg,     s.heading_deg,    s.surge_mps,    s.sway_mps,  s.heave_mps,
+          s.roll_rate_dps, s.pitch_rate_dps, s.yaw_rate_dps, s.sog_mps,   s.cog_deg,
+          s.rudder_deg,    s.sheet_deg,      s.boom_deg,     static_cast<double>(s.propeller),
+          s.tws_mps,       s.twd_deg,        s.aws_mps,      s.awa_deg,   s.wave_elevation_m};
+}
+
+void append_number(std::string& out, double x) {
+  if (x == 0.0) x = 0.0;  // -0 -> 0
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 9);
+  out.append(buf, r.ptr);
+}
+
+TrajectoryCsv::TrajectoryCsv(int n_strips, bool forces) : n_strips_(n_strips), forces_(forces) {
+  for (const char* c : kTrajectoryColumns) columns_.emplace_back(c);
+  for (const char* c : kExtraColumns) columns_.emplace_back(c);
+  for (int i = 0; i < n_strips_; ++i) columns_.push_back("strip" + std::to_string(i) + "_force_n");
+  if (forces_)
+    for (const auto& f : kForceColumns)
+      for (const char* axis : kForceAxes) columns_.push_back(std::string(f.name) + axis);
+}
+
+std::string TrajectoryCsv::header() const {
+  std::string h;
+  for (const auto& c : columns_) {
+    if (!h.empty()) h += ',';
+    h += c;
+  }
+  h += '\n';
+  return h;
+}
+
+void TrajectoryCsv::append_row(const TrajectorySample& s, const StepData& d, std::string& out) const {
+  const auto values = contract_values(s);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) out += ',';
+    if (i == 18)
+      append_int(out, s.propeller);  // the integer level column
+    else
+      append_number(out, values[i]);
+  }
+  out += ',';
+  append_number(out, s.rudder_cmd_deg);
+  out += ',';
+  append_number(out, s.sheet_cmd_deg);
+  out += ',';
+  append_int(out, s.propeller_cmd);
+  out += ',';
+  append_int(out, s.waypoints_reached);
+  for (const FoilData* f : {&d.sail, &d.rudder, &d.keel}) {
+    out += ',';
+    append_number(out, rad2deg(f->alpha_rad));
+  }
+  for (int i = 0; i < n_strips_; ++i) {
+    out += ',';
+    append_number(out, d.strip_force_n[static_cast<std::size_t>(i)]);
+  }
+  if (forces_)
+    for (const auto& f : kForceColumns)
+      for (int a = 0; a < 6; ++a) {
+        out += ',';
+        append_number(out, (d.tau.*f.term)[a]);
+      }
+  out += '\n';
+}
+
+TrajectoryCsvFile::TrajectoryCsvFile(const std::string& path, TrajectoryCsv format)
+    : path_(path), format_(std::move(format)) {
+  file_ = std::fopen(path.c_str(), "wb");
+  if (file_ == nullptr) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+  buffer_.reserve(kFlushBytes + kMaxRowBytes);
+  buffer_.append(format_.header());
+}
+
+TrajectoryCsvFile::~TrajectoryCsvFile() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+void TrajectoryCsvFile::write(const TrajectorySample& s, const StepData& d) {
+  format_.append_row(s, d, buffer_);
+  if (buffer_.size() >= kFlushBytes) flush();
+}
+
+void TrajectoryCsvFile::flush() {
+  if (file_ == nullptr) throw std::runtime_error("write to closed file " + path_);
+  if (!buffer_.empty() && std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size())
+    throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+  buffer_.clear();  // keeps the capacity
+}
+
+void TrajectoryCsvFile::close() {
+  if (file_ == nullptr) return;
+  flush();
+  const int rc = std::fclose(file_);
+  file_ = nullptr;
+  if (rc != 0) throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+}
+
+}  // namespace brisa

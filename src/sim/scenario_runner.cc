@@ -1,0 +1,142 @@
+#include "sim/scenario_runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/rng.h"
+
+namespace brisa {
+
+namespace {
+constexpr std::uint64_t kWaveSeedStream = 1;  // must match scenario_yaml.cc (tested)
+}  // namespace
+
+std::int64_t step_index(double t_s, double dt_s) {
+  const double k = std::ceil(t_s / dt_s - 1e-6);
+  return k > 0.0 ? static_cast<std::int64_t>(k) : 0;
+}
+
+World make_world(const Scenario& s, double gravity_mps2) {
+  World w;
+  w.wind.set_from(s.wind.speed_mps, s.wind.from_rad);
+  w.wind.reference_height_m = s.wind.reference_height_m;
+  w.wind.shear_exponent = s.wind.shear_exponent;
+  w.current.set_to(s.current.speed_mps, s.current.to_rad);
+  if (s.waves.enabled) w.waves = make_wave_field(s.waves.spectrum, gravity_mps2);
+  return w;
+}
+
+StartPose start_pose(const Scenario& s) {
+  StartPose p;
+  p.north_m = s.start.north_m;
+  p.east_m = s.start.east_m;
+  p.heading_rad = s.start.heading_rad;
+  p.surge_mps = s.start.surge_mps;
+  return p;
+}
+
+Scenario with_seed(Scenario s, std::uint64_t seed) {
+  s.seed = seed;
+  s.waves.spectrum.seed = derive_seed(seed, kWaveSeedStream);
+  return s;
+}
+
+ScenarioRunner::ScenarioRunner(const Scenario& s, const BoatModel& m)
+    : scenario_(s), sim_(m, make_world(s, m.gravity), s.dt_s) {
+  if (s.controller.type != ControllerType::scripted)
+    throw std::invalid_argument("only the scripted controller is supported");
+  if (!(s.dt_s > 0.0) || !(s.duration_s > 0.0) || !(s.output.log_period_s > 0.0))
+    throw std::invalid_argument("dt_s, duration_s and output.log_period_s must be > 0");
+  sim_.reset(initial_state(m, start_pose(s), s.seed));
+  n_steps_ = step_index(s.duration_s, s.dt_s);
+  for (const auto& c : s.controller.commands) command_steps_.push_back(step_index(c.t_s, s.dt_s));
+  for (const auto& e : s.events) event_steps_.push_back(step_index(e.t_s, s.dt_s));
+  wind_speed_mps_ = s.wind.speed_mps;
+  wind_from_rad_ = s.wind.from_rad;
+  current_speed_mps_ = s.current.speed_mps;
+  current_to_rad_ = s.current.to_rad;
+}
+
+// Commands and events due at step k (both lists are sorted by time).
+void ScenarioRunner::apply_due(std::int64_t k) {
+  const auto& cmds = scenario_.controller.commands;
+  for (; next_command_ < cmds.size() && command_steps_[next_command_] <= k; ++next_command_) {
+    const ScriptedCommand& c = cmds[next_command_];
+    if (c.rudder_rad) command_.rudder_rad = *c.rudder_rad;
+    if (c.sheet_rad) command_.sheet_rad = *c.sheet_rad;
+    if (c.propeller) command_.propeller = *c.propeller;
+  }
+  const auto& events = scenario_.events;
+  for (; next_event_ < events.size() && event_steps_[next_event_] <= k; ++next_event_) {
+    const WeatherEvent& e = events[next_event_];
+    World& w = sim_.mutable_world();
+    if (e.wind_speed_mps || e.wind_from_rad) {
+      if (e.wind_speed_mps) wind_speed_mps_ = *e.wind_speed_mps;
+      if (e.wind_from_rad) wind_from_rad_ = *e.wind_from_rad;
+      w.wind.set_from(wind_speed_mps_, wind_from_rad_);
+    }
+    if (e.current_speed_mps || e.current_to_rad) {
+      if (e.current_speed_mps) current_speed_mps_ = *e.current_speed_mps;
+      if (e.current_to_rad) current_to_rad_ = *e.current_to_rad;
+      w.current.set_to(current_speed_mps_, current_to_rad_);
+    }
+  }
+}
+
+// Waypoints are taken in order; several can be reached at the same instant.
+void ScenarioRunner::update_waypoints() {
+  const auto& wp = scenario_.waypoints;
+  const BoatState& s = sim_.state();
+  while (next_waypoint_ < wp.points.size()) {
+    const auto& [n, e] = wp.points[next_waypoint_];
+    if (std::hypot(s.eta[0] - n, s.eta[1] - e) > wp.tolerance_m) break;
+    ++next_waypoint_;
+  }
+  stats_.waypoints_reached = static_cast<int>(next_waypoint_);
+}
+
+TrajectorySample ScenarioRunner::sample(std::int64_t k) {
+  sim_.refresh_data();  // forces and flows of exactly the logged state
+  return make_sample(sim_, static_cast<double>(k) * scenario_.dt_s, command_, wind_from_rad_,
+                     stats_.waypoints_reached);
+}
+
+const RunStats& ScenarioRunner::run(const RowSink& sink) {
+  if (ran_) return stats_;
+  ran_ = true;
+  const auto t0 = std::chrono::steady_clock::now();
+  const double dt = scenario_.dt_s, period = scenario_.output.log_period_s;
+  std::int64_t row = 0;                       // next row j, due at step_index(j * period)
+  std::int64_t row_step = 0;
+  std::int64_t k = 0;
+  stats_.max_abs_roll_rad = std::abs(sim_.state().eta[3]);
+  for (;; ++k) {
+    apply_due(k);
+    update_waypoints();
+    if (k >= row_step) {
+      sink(sample(k), sim_.data());
+      ++stats_.rows;
+      while (row_step <= k) row_step = step_index(static_cast<double>(++row) * period, dt);
+    }
+    if (k == n_steps_) break;
+    const double n0 = sim_.state().eta[0], e0 = sim_.state().eta[1];
+    sim_.step(command_);
+    const BoatState& s = sim_.state();
+    if (s.diverged) {
+      stats_.diverged = true;
+      stats_.diverged_at_s = static_cast<double>(k) * dt;
+      break;
+    }
+    stats_.distance_m += std::hypot(s.eta[0] - n0, s.eta[1] - e0);
+    stats_.max_abs_roll_rad = std::max(stats_.max_abs_roll_rad, std::abs(s.eta[3]));
+  }
+  stats_.steps = k;
+  stats_.simulated_s = static_cast<double>(k) * dt;
+  stats_.final = sample(k);
+  stats_.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return stats_;
+}
+
+}  // namespace brisa

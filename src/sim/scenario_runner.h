@@ -1,0 +1,81 @@
+// Runs a scenario (SCENARIO_FORMAT.md): builds the world and the start
+// state, applies the scripted commands and weather events on the step grid,
+// counts waypoints, and hands every scheduled trajectory row to a sink.
+// Time is the integer step counter k (t = k dt): commands, events and log
+// rows are scheduled on it, never by accumulating floating-point time.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "sim/io/scenario.h"
+#include "sim/simulator.h"
+#include "sim/trajectory_sample.h"
+
+namespace brisa {
+
+/// First step k with k dt >= t (t >= 0), with a tolerance of 1e-6 step so
+/// that decimal times land where written (t = 0.3 at dt = 0.1 is step 3).
+std::int64_t step_index(double t_s, double dt_s);
+
+/// Wind (speed at the reference height, shear), current and waves of s;
+/// gravity for the wave dispersion comes from the boat.
+World make_world(const Scenario& s, double gravity_mps2);
+
+StartPose start_pose(const Scenario& s);
+
+/// s with another seed: also re-derives the wave-phase seed exactly as the
+/// scenario parser does (so the resolved file reads back to the same run).
+Scenario with_seed(Scenario s, std::uint64_t seed);
+
+/// What summary.json reports about a run.
+struct RunStats {
+  std::int64_t steps = 0;       ///< physics steps taken
+  double simulated_s = 0.0;     ///< steps * dt [s]
+  std::int64_t rows = 0;        ///< trajectory rows handed to the sink
+  double distance_m = 0.0;      ///< path length over ground (horizontal), summed per step
+  double max_abs_roll_rad = 0.0;
+  int waypoints_reached = 0;
+  bool diverged = false;
+  double diverged_at_s = 0.0;   ///< start time of the step that diverged
+  double wall_s = 0.0;          ///< wall-clock time of the loop (incl. the sink)
+  TrajectorySample final;       ///< the last state (the last finite one if diverged)
+};
+
+class ScenarioRunner {
+ public:
+  /// Called for every scheduled row with the sample and the refreshed StepData.
+  using RowSink = std::function<void(const TrajectorySample&, const StepData&)>;
+
+  /// The model must outlive the runner. Throws std::invalid_argument for a
+  /// scenario the runner cannot execute (controller other than scripted,
+  /// wave parameters make_wave_field rejects).
+  ScenarioRunner(const Scenario& s, const BoatModel& m);
+
+  /// Runs for the scenario's duration, or until the state diverges. Once.
+  const RunStats& run(const RowSink& sink);
+
+  const RunStats& stats() const { return stats_; }
+  const Simulator& simulator() const { return sim_; }
+  std::int64_t total_steps() const { return n_steps_; }
+
+ private:
+  void apply_due(std::int64_t k);
+  void update_waypoints();
+  TrajectorySample sample(std::int64_t k);
+
+  const Scenario scenario_;
+  Simulator sim_;
+  std::int64_t n_steps_ = 0;
+  std::vector<std::int64_t> command_steps_, event_steps_;
+  std::size_t next_command_ = 0, next_event_ = 0;
+  Actuation command_;
+  double wind_speed_mps_ = 0.0, wind_from_rad_ = 0.0;
+  double current_speed_mps_ = 0.0, current_to_rad_ = 0.0;
+  std::size_t next_waypoint_ = 0;
+  bool ran_ = false;
+  RunStats stats_;
+};
+
+}  // namespace brisa

@@ -1,0 +1,286 @@
+// ScenarioRunner: command and event timing on the step grid, waypoint
+// counting, the log schedule, output conventions and determinism.
+#include "sim/scenario_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/units.h"
+#include "sim/io/boat_yaml.h"
+#include "sim/io/trajectory_csv.h"
+
+namespace brisa {
+namespace {
+
+const BoatModel& eboat() {
+  static const BoatModel m = load_boat(resolve_boat_path("eboat", ""));
+  return m;
+}
+
+Scenario base_scenario(double duration_s = 1.0) {
+  Scenario s;
+  s.file = "test.yaml";
+  s.duration_s = duration_s;
+  s.dt_s = 0.01;
+  s.output.log_period_s = 0.01;  // every step unless a test says otherwise
+  return s;
+}
+
+ScriptedCommand command(double t, std::optional<double> rudder_deg, std::optional<double> sheet_deg,
+                        std::optional<int> propeller) {
+  ScriptedCommand c;
+  c.t_s = t;
+  if (rudder_deg) c.rudder_rad = deg2rad(*rudder_deg);
+  if (sheet_deg) c.sheet_rad = deg2rad(*sheet_deg);
+  c.propeller = propeller;
+  return c;
+}
+
+std::vector<TrajectorySample> run_rows(const Scenario& s, RunStats* stats = nullptr) {
+  std::vector<TrajectorySample> rows;
+  ScenarioRunner r(s, eboat());
+  const RunStats& st = r.run([&](const TrajectorySample& x, const StepData&) { rows.push_back(x); });
+  if (stats) *stats = st;
+  return rows;
+}
+
+std::string run_csv(const Scenario& s) {
+  const TrajectoryCsv csv(eboat().n_strips, s.output.forces);
+  std::string out = csv.header();
+  ScenarioRunner r(s, eboat());
+  r.run([&](const TrajectorySample& x, const StepData& d) { csv.append_row(x, d, out); });
+  return out;
+}
+
+TEST(StepIndex, DecimalTimesLandWhereWritten) {
+  EXPECT_EQ(step_index(0.0, 0.01), 0);
+  EXPECT_EQ(step_index(0.3, 0.1), 3);  // 0.3 / 0.1 = 2.9999999999999996
+  EXPECT_EQ(step_index(30.0, 0.01), 3000);
+  EXPECT_EQ(step_index(0.015, 0.01), 2);  // between steps: the next one
+  EXPECT_EQ(step_index(120.0, 0.01), 12000);
+}
+
+TEST(ScenarioRunner, LogScheduleFromTheStepCounter) {
+  Scenario s = base_scenario(1.0);
+  s.output.log_period_s = 0.1;
+  RunStats st;
+  const auto rows = run_rows(s, &st);
+  ASSERT_EQ(rows.size(), 11u);
+  for (std::size_t j = 0; j < rows.size(); ++j)
+    EXPECT_EQ(rows[j].t_s, static_cast<double>(10 * j) * 0.01) << j;
+  EXPECT_EQ(st.steps, 100);
+  EXPECT_EQ(st.rows, 11);
+  EXPECT_EQ(st.final.t_s, 1.0);
+}
+
+TEST(ScenarioRunner, LogPeriodNotAMultipleOfDt) {
+  Scenario s = base_scenario(0.1);
+  s.output.log_period_s = 0.015;  // rows at the first step at or after j * 0.015
+  const auto rows = run_rows(s);
+  const std::vector<int> steps = {0, 2, 3, 5, 6, 8, 9};
+  ASSERT_EQ(rows.size(), steps.size());
+  for (std::size_t j = 0; j < steps.size(); ++j) EXPECT_EQ(rows[j].t_s, steps[j] * 0.01) << j;
+
+  s.output.log_period_s = 0.004;  // shorter than dt: one row per step, never twice
+  EXPECT_EQ(run_rows(s).size(), 11u);
+}
+
+TEST(ScenarioRunner, ScriptedCommandsArePiecewiseConstant) {
+  Scenario s = base_scenario(1.0);
+  s.controller.commands = {command(0.0, std::nullopt, 45.0, std::nullopt),
+                           command(0.5, 10.0, std::nullopt, std::nullopt),
+                           command(0.5, std::nullopt, std::nullopt, 2),
+                           command(0.8, -5.0, std::nullopt, std::nullopt)};
+  const auto rows = run_rows(s);
+  ASSERT_EQ(rows.size(), 101u);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const auto& r = rows[k];
+    const double rudder = k < 50 ? 0.0 : (k < 80 ? 10.0 : -5.0);
+    EXPECT_NEAR(r.rudder_cmd_deg, rudder, 1e-12) << k;
+    EXPECT_NEAR(r.sheet_cmd_deg, 45.0, 1e-12) << k;  // kept when later commands omit it
+    EXPECT_EQ(r.propeller_cmd, k < 50 ? 0 : 2) << k;
+  }
+  // The servo starts moving in the step that starts at t = 0.5.
+  EXPECT_EQ(rows[50].rudder_deg, 0.0);
+  EXPECT_GT(rows[51].rudder_deg, 0.0);
+  EXPECT_EQ(rows[50].propeller, 0);
+  EXPECT_EQ(rows[51].propeller, 2);
+}
+
+TEST(ScenarioRunner, DefaultsBeforeTheFirstCommand) {
+  Scenario s = base_scenario(0.2);
+  s.controller.commands = {command(0.1, std::nullopt, 30.0, std::nullopt)};
+  const auto rows = run_rows(s);
+  EXPECT_EQ(rows[5].sheet_cmd_deg, 0.0);
+  EXPECT_EQ(rows[5].rudder_cmd_deg, 0.0);
+  EXPECT_NEAR(rows[10].sheet_cmd_deg, 30.0, 1e-12);
+  EXPECT_EQ(rows[10].rudder_cmd_deg, 0.0);
+}
+
+TEST(ScenarioRunner, EventsChangeOnlyTheGivenFields) {
+  Scenario s = base_scenario(1.0);
+  s.wind.speed_mps = kn2mps(10.0);
+  s.wind.from_rad = deg2rad(270.0);
+  WeatherEvent shift;
+  shift.t_s = 0.5;
+  shift.wind_from_rad = deg2rad(300.0);
+  WeatherEvent current;
+  current.t_s = 0.7;
+  current.current_speed_mps = 0.5;
+  s.events = {shift, current};
+  ScenarioRunner r(s, eboat());
+  std::vector<TrajectorySample> rows;
+  r.run([&](const TrajectorySample& x, const StepData&) { rows.push_back(x); });
+  ASSERT_EQ(rows.size(), 101u);
+  EXPECT_NEAR(rows[49].twd_deg, 270.0, 1e-9);
+  EXPECT_NEAR(rows[50].twd_deg, 300.0, 1e-9);  // the row at t shows the weather from t on
+  for (const auto& x : rows) EXPECT_NEAR(x.tws_mps, kn2mps(10.0), 1e-12);
+  const Vec3 c = r.simulator().world().current.velocity_n;
+  EXPECT_NEAR(c.x(), 0.5, 1e-12);  // to_deg kept at its default 0 (north)
+  EXPECT_NEAR(c.y(), 0.0, 1e-12);
+}
+
+TEST(ScenarioRunner, CalmWindKeepsItsDirectionForLaterEvents) {
+  Scenario s = base_scenario(0.2);
+  s.wind.speed_mps = 0.0;
+  s.wind.from_rad = deg2rad(90.0);
+  WeatherEvent e;
+  e.t_s = 0.1;
+  e.wind_speed_mps = 5.0;
+  s.events = {e};
+  const auto rows = run_rows(s);
+  EXPECT_NEAR(rows[0].twd_deg, 90.0, 1e-9);  // calm: the set direction, not atan2(0, 0)
+  EXPECT_EQ(rows[0].tws_mps, 0.0);
+  EXPECT_NEAR(rows[10].twd_deg, 90.0, 1e-9);
+  EXPECT_NEAR(rows[10].tws_mps, 5.0, 1e-12);
+}
+
+TEST(ScenarioRunner, WaypointsAreCountedInOrder) {
+  Scenario s = base_scenario(10.0);
+  s.output.log_period_s = 1.0;
+  s.controller.commands = {command(0.0, 0.0, 0.0, 5)};  // motor north
+  s.waypoints.tolerance_m = 2.0;
+  s.waypoints.points = {{0.0, 0.0}, {5.0, 0.0}, {10.0, 0.0}, {0.0, 50.0}, {15.0, 0.0}};
+  RunStats st;
+  const auto rows = run_rows(s, &st);
+  EXPECT_EQ(rows[0].waypoints_reached, 1);  // the start point, at t = 0
+  EXPECT_GT(st.final.north_m, 15.0);
+  EXPECT_EQ(st.waypoints_reached, 3);  // (0, 50) is never reached, so neither is (15, 0)
+
+  s.waypoints.points = {{10.0, 0.0}, {5.0, 0.0}};  // the second is behind once the first is reached
+  run_rows(s, &st);
+  EXPECT_EQ(st.waypoints_reached, 1);
+}
+
+TEST(ScenarioRunner, DistanceAndRollStatistics) {
+  Scenario s = base_scenario(10.0);
+  s.controller.commands = {command(0.0, 0.0, 0.0, 5)};
+  RunStats st;
+  const auto rows = run_rows(s, &st);
+  EXPECT_NEAR(st.distance_m, std::hypot(st.final.north_m, st.final.east_m), 1e-3);
+  double max_roll = 0.0;
+  for (const auto& x : rows) max_roll = std::max(max_roll, std::abs(x.roll_deg));
+  EXPECT_GE(rad2deg(st.max_abs_roll_rad), max_roll - 1e-12);
+  EXPECT_FALSE(st.diverged);
+  EXPECT_EQ(st.simulated_s, 10.0);
+}
+
+TEST(ScenarioRunner, OutputConventions) {
+  Scenario s = base_scenario(0.01);
+  s.start.heading_rad = deg2rad(-10.0);
+  s.wind.speed_mps = 5.0;
+  s.wind.from_rad = deg2rad(350.0 + 90.0);  // from the boat's starboard beam
+  auto rows = run_rows(s);
+  EXPECT_NEAR(rows[0].heading_deg, 350.0, 1e-9);
+  EXPECT_NEAR(rows[0].twd_deg, 80.0, 1e-9);
+  EXPECT_NEAR(rows[0].awa_deg, 90.0, 1e-6);  // at rest: apparent = true wind
+  EXPECT_EQ(rows[0].cog_deg, 0.0);          // not moving
+  s.wind.from_rad = deg2rad(350.0);          // head to wind
+  EXPECT_NEAR(run_rows(s)[0].awa_deg, 0.0, 1e-6);
+  s.wind.from_rad = deg2rad(260.0);          // from port
+  EXPECT_NEAR(run_rows(s)[0].awa_deg, -90.0, 1e-6);
+  s.wind.from_rad = deg2rad(170.0);          // dead run
+  EXPECT_NEAR(std::abs(run_rows(s)[0].awa_deg), 180.0, 1e-6);
+  EXPECT_EQ(compass_out_deg(-1e-12), 0.0);   // never 360
+}
+
+TEST(ScenarioRunner, DivergedRunStopsAndReports) {
+  Scenario s = base_scenario(1.0);
+  s.start.surge_mps = 80.0;  // beyond the divergence speed limit
+  RunStats st;
+  const auto rows = run_rows(s, &st);
+  EXPECT_TRUE(st.diverged);
+  EXPECT_EQ(st.diverged_at_s, 0.0);
+  EXPECT_EQ(st.steps, 0);
+  EXPECT_EQ(rows.size(), 1u);
+  EXPECT_EQ(st.final.surge_mps, 80.0);  // the last finite state
+}
+
+Scenario wavy(std::uint64_t seed) {
+  Scenario s = base_scenario(3.0);
+  s.output.log_period_s = 0.1;
+  s.output.forces = true;
+  s.wind.speed_mps = kn2mps(12.0);
+  s.wind.from_rad = deg2rad(270.0);
+  s.waves.enabled = true;
+  s.waves.spectrum.significant_height_m = 0.3;
+  s.waves.spectrum.peak_period_s = 3.0;
+  s.waves.spectrum.from_deg = 250.0;
+  s.controller.commands = {command(0.0, 3.0, 45.0, 0)};
+  return with_seed(s, seed);
+}
+
+TEST(ScenarioRunner, SameSeedSameBytesOtherSeedOtherWaves) {
+  const std::string a = run_csv(wavy(1)), b = run_csv(wavy(1)), c = run_csv(wavy(2));
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
+TEST(ScenarioRunner, WithSeedDerivesTheWaveSeedLikeTheParser) {
+  const std::string text = "version: 1\nduration_s: 1\nseed: SEED\n"
+                           "waves: {model: gerstner, significant_height_m: 0.3, peak_period_s: 3, from_deg: 0}\n";
+  const auto parsed = [&](const char* seed) {
+    std::string t = text;
+    t.replace(t.find("SEED"), 4, seed);
+    return parse_scenario(t, "seed.yaml");
+  };
+  const Scenario s7 = parsed("7");
+  const Scenario s0 = with_seed(parsed("0"), 7);
+  EXPECT_EQ(s0.seed, 7u);
+  EXPECT_EQ(s0.waves.spectrum.seed, s7.waves.spectrum.seed);
+}
+
+TEST(TrajectoryCsv, HeaderAndNumberFormat) {
+  const TrajectoryCsv csv(4, true);
+  const std::string h = csv.header();
+  EXPECT_EQ(h.rfind("t_s,north_m,east_m,down_m,roll_deg,pitch_deg,heading_deg,surge_mps,sway_mps,"
+                    "heave_mps,roll_rate_dps,pitch_rate_dps,yaw_rate_dps,sog_mps,cog_deg,rudder_deg,"
+                    "sheet_deg,boom_deg,propeller,tws_mps,twd_deg,aws_mps,awa_deg,wave_elevation_m,",
+                    0),
+            0u);
+  EXPECT_NE(h.find(",strip3_force_n,"), std::string::npos);
+  EXPECT_NE(h.find(",sail_X_n,sail_Y_n,sail_Z_n,sail_K_nm,sail_M_nm,sail_N_nm,"), std::string::npos);
+  EXPECT_EQ(h.back(), '\n');
+  const auto fmt = [](double x) {
+    std::string s;
+    append_number(s, x);
+    return s;
+  };
+  EXPECT_EQ(fmt(0.1), "0.1");
+  EXPECT_EQ(fmt(-0.0), "0");
+  EXPECT_EQ(fmt(120.0), "120");
+  EXPECT_EQ(fmt(1.0 / 3.0), "0.333333333");
+  EXPECT_EQ(fmt(123456789012.0), "1.23456789e+11");
+  EXPECT_EQ(fmt(-2.5e-7), "-2.5e-07");
+
+  std::string row;
+  csv.append_row(TrajectorySample{}, StepData{}, row);
+  EXPECT_EQ(std::count(row.begin(), row.end(), ','), std::count(h.begin(), h.end(), ','));
+}
+
+}  // namespace
+}  // namespace brisa
