@@ -44,7 +44,9 @@ Scenario with_seed(Scenario s, std::uint64_t seed) {
 }
 
 ScenarioRunner::ScenarioRunner(const Scenario& s, const BoatModel& m)
-    : scenario_(s), sim_(m, make_world(s, m.gravity), s.dt_s) {
+    : scenario_(s),
+      sim_(m, make_world(s, m.gravity), s.dt_s),
+      sensors_(m, s.origin_lat_deg, s.origin_lon_deg) {
   if (s.controller.type != ControllerType::scripted)
     throw std::invalid_argument("only the scripted controller is supported");
   if (!(s.dt_s > 0.0) || !(s.duration_s > 0.0) || !(s.output.log_period_s > 0.0))
@@ -97,10 +99,24 @@ void ScenarioRunner::update_waypoints() {
   stats_.waypoints_reached = static_cast<int>(next_waypoint_);
 }
 
+// Sensors sample on their own clocks from every step's StepData (the forces
+// of the step's start state), with the boat's noise stream.
+void ScenarioRunner::update_sensors() {
+  const Vec2* target = nullptr;
+  Vec2 wp;
+  if (next_waypoint_ < scenario_.waypoints.points.size()) {
+    wp = Vec2(scenario_.waypoints.points[next_waypoint_].first, scenario_.waypoints.points[next_waypoint_].second);
+    target = &wp;
+  }
+  sensors_.update(sim_.model(), sim_.world(), sim_.state(), sim_.data(), sim_.mutable_state().rng, target);
+}
+
 TrajectorySample ScenarioRunner::sample(std::int64_t k) {
   sim_.refresh_data();  // forces and flows of exactly the logged state
-  return make_sample(sim_, static_cast<double>(k) * scenario_.dt_s, command_, wind_from_rad_,
-                     stats_.waypoints_reached);
+  TrajectorySample r = make_sample(sim_, static_cast<double>(k) * scenario_.dt_s, command_,
+                                   wind_from_rad_, stats_.waypoints_reached);
+  r.sensors = sensors_.readings();
+  return r;
 }
 
 const RunStats& ScenarioRunner::run(const RowSink& sink) {
@@ -112,6 +128,9 @@ const RunStats& ScenarioRunner::run(const RowSink& sink) {
   std::int64_t row_step = 0;
   std::int64_t k = 0;
   stats_.max_abs_roll_rad = std::abs(sim_.state().eta[3]);
+  sensors_.reset();
+  sim_.refresh_data();
+  update_sensors();  // first samples at t = 0
   for (;; ++k) {
     apply_due(k);
     update_waypoints();
@@ -129,6 +148,7 @@ const RunStats& ScenarioRunner::run(const RowSink& sink) {
       stats_.diverged_at_s = static_cast<double>(k) * dt;
       break;
     }
+    update_sensors();
     stats_.distance_m += std::hypot(s.eta[0] - n0, s.eta[1] - e0);
     stats_.max_abs_roll_rad = std::max(stats_.max_abs_roll_rad, std::abs(s.eta[3]));
   }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sim/io/scenario.h"
+#include "sim/sensors/sensor_suite.h"
 #include "sim/simulator.h"
 #include "sim/trajectory_sample.h"
 
@@ -63,10 +64,12 @@ class ScenarioRunner {
  private:
   void apply_due(std::int64_t k);
   void update_waypoints();
+  void update_sensors();
   TrajectorySample sample(std::int64_t k);
 
   const Scenario scenario_;
   Simulator sim_;
+  SensorSuite sensors_;
   std::int64_t n_steps_ = 0;
   std::vector<std::int64_t> command_steps_, event_steps_;
   std::size_t next_command_ = 0, next_event_ = 0;

@@ -43,7 +43,7 @@ struct StepData {
   Vec6 nu_r = Vec6::Zero();   ///< velocity relative to the current
   // environment stage
   Vec3 wind_at_ce_n = Vec3::Zero();  ///< true wind at the sail centre of effort (NED)
-  double wave_elevation_m = 0.0;     ///< at the body origin's horizontal position
+  double wave_elevation_m = 0.0;     ///< mean surface elevation over the strips (+ up) [m]
   std::array<double, BoatModel::kMaxStrips> strip_axis_depth_m{};  ///< axis below the surface
   std::array<double, BoatModel::kMaxStrips> strip_force_n{};
   // forces stage

@@ -56,7 +56,7 @@ TrajectorySample make_sample(const Simulator& sim, double t_s, const Actuation& 
   const ApparentWind aw = apparent_wind_at_ce(s, d);
   r.aws_mps = aw.speed_mps;
   r.awa_deg = rad2deg(aw.angle_rad);
-  r.wave_elevation_m = d.wave_elevation_m;
+  r.wave_elevation_m = sim.world().waves.n > 0 ? elevation(sim.world().waves, s.eta[0], s.eta[1], s.time_s) : 0.0;
 
   r.rudder_cmd_deg = rad2deg(command.rudder_rad);
   r.sheet_cmd_deg = rad2deg(command.sheet_rad);

@@ -4,6 +4,7 @@
 // order: sim/io/trajectory_csv.h (SCENARIO_FORMAT.md).
 #pragma once
 
+#include "sim/sensors/readings.h"
 #include "sim/simulator.h"
 
 namespace brisa {
@@ -24,6 +25,7 @@ struct TrajectorySample {
   double rudder_cmd_deg = 0.0, sheet_cmd_deg = 0.0;
   int propeller_cmd = 0;
   int waypoints_reached = 0;
+  SensorReadings sensors;  ///< latest sensor readings (held between samples)
 };
 
 /// Apparent wind in the deck plane: speed [m/s] and the angle it comes FROM

@@ -39,6 +39,45 @@ constexpr const char* kExtraColumns[] = {"rudder_cmd_deg", "sheet_cmd_deg", "pro
                                          "waypoints_reached", "sail_aoa_deg", "rudder_aoa_deg",
                                          "keel_aoa_deg"};
 
+// Latest sensor readings (docs/sensors.md), held between samples.
+constexpr const char* kSensorColumns[] = {
+    "wind_sensor_aws_mps", "wind_sensor_awa_deg", "gps_lat_deg",      "gps_lon_deg",
+    "gps_sog_mps",         "gps_cog_deg",         "imu_roll_deg",     "imu_pitch_deg",
+    "imu_heading_deg",     "imu_p_dps",           "imu_q_dps",        "imu_r_dps",
+    "imu_fx_mps2",         "imu_fy_mps2",         "imu_fz_mps2",      "speed_log_mps",
+    "array_distance_m",    "array_trajectory_angle_deg", "array_surge_mps", "array_aws_mps",
+    "array_awa_deg",       "array_boom_deg",      "array_rudder_deg", "array_propeller",
+    "array_roll_deg"};
+
+std::array<double, std::size(kSensorColumns)> sensor_values(const SensorReadings& r) {
+  const auto& a = r.array.values;
+  return {r.wind.aws_mps,
+          rad2deg(r.wind.awa_rad),
+          r.gps.lat_deg,
+          r.gps.lon_deg,
+          r.gps.sog_mps,
+          rad2deg(r.gps.cog_rad),
+          rad2deg(r.imu.roll_rad),
+          rad2deg(r.imu.pitch_rad),
+          rad2deg(r.imu.heading_rad),
+          rad2deg(r.imu.rate_radps[0]),
+          rad2deg(r.imu.rate_radps[1]),
+          rad2deg(r.imu.rate_radps[2]),
+          r.imu.specific_force_mps2[0],
+          r.imu.specific_force_mps2[1],
+          r.imu.specific_force_mps2[2],
+          r.speed_log.surge_mps,
+          a[kArrayDistance],
+          rad2deg(a[kArrayTrajectoryAngle]),
+          a[kArraySurge],
+          a[kArrayAws],
+          rad2deg(a[kArrayAwa]),
+          rad2deg(a[kArrayBoom]),
+          rad2deg(a[kArrayRudder]),
+          a[kArrayPropeller],
+          rad2deg(a[kArrayRoll])};
+}
+
 void append_int(std::string& out, long long v) {
   char buf[24];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
@@ -66,6 +105,7 @@ TrajectoryCsv::TrajectoryCsv(int n_strips, bool forces) : n_strips_(n_strips), f
   for (const char* c : kTrajectoryColumns) columns_.emplace_back(c);
   for (const char* c : kExtraColumns) columns_.emplace_back(c);
   for (int i = 0; i < n_strips_; ++i) columns_.push_back("strip" + std::to_string(i) + "_force_n");
+  for (const char* c : kSensorColumns) columns_.emplace_back(c);
   if (forces_)
     for (const auto& f : kForceColumns)
       for (const char* axis : kForceAxes) columns_.push_back(std::string(f.name) + axis);
@@ -105,6 +145,10 @@ void TrajectoryCsv::append_row(const TrajectorySample& s, const StepData& d, std
   for (int i = 0; i < n_strips_; ++i) {
     out += ',';
     append_number(out, d.strip_force_n[static_cast<std::size_t>(i)]);
+  }
+  for (const double v : sensor_values(s.sensors)) {
+    out += ',';
+    append_number(out, v);
   }
   if (forces_)
     for (const auto& f : kForceColumns)
