@@ -4,11 +4,17 @@ namespace brisa {
 
 std::string Diagnostic::to_string() const {
   std::string s = file;
-  if (line > 0) s += ":" + std::to_string(line);
+  if (line > 0) {
+    s.push_back(':');
+    s.append(std::to_string(line));
+  }
   s += ": ";
   if (!key.empty()) {
     s += key;
-    if (!value.empty()) s += " = " + value;
+    if (!value.empty()) {
+      s.append(" = ");
+      s.append(value);
+    }
     s += ": ";
   }
   s += rule;
