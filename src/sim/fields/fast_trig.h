@@ -1,38 +1,65 @@
-// Fast, branch-free sine/cosine and exponential for doubles, written so that
-// GCC vectorises loops that call them (no branches, no tables, no globals
-// beyond constexpr). Used by every loop over wave components.
+// Fast, branch-free sine/cosine, exponential and 1/sqrt for doubles, written
+// so that GCC vectorises the loops that call them (-O2/-O3 -mavx2: no
+// branches, no tables, no globals beyond constexpr, no libm calls). Used by
+// every loop over wave components (waves.cc).
 //
-// fast_sincos: Cody & Waite (1980) argument reduction by pi/2 with a
-// three-part constant (33 + 33 + 53 bits: n*hi and n*mid are exact for
-// |n| < 2^20), then polynomials on |r| <= pi/4 fitted by us (Chebyshev fit in
-// 60-digit arithmetic, mpmath.chebyfit; fit error 2e-17 / 1e-18), evaluated
-// with Estrin's scheme for a short dependency chain. Accuracy: |error| <
-// 4e-16 for |x| <= 1.6e6 rad (tests/sim/fields/waves_test.cc, FastTrig*).
-// Beyond that the reduction loses exactness gradually; NaN/inf give NaN.
-//
-// fast_rsqrt: Newton iteration, see below.
-//
-// fast_exp: same reduction by ln 2, Taylor polynomial of degree 13 on
-// |r| <= ln2/2, scaling by 2^n through the exponent bits; relative error
-// < 1e-15 on [-708, 709], argument clamped to that range.
+// Sine/cosine: reduce to r in [-pi/4, pi/4] plus a quadrant, then
+// polynomials fitted by us (Chebyshev fit in 50-digit arithmetic,
+// mpmath.chebyfit; fit error 1e-17 for sin, 8e-16 for cos), evaluated with
+// Estrin's scheme for a short dependency chain; the quadrant comes from the
+// low mantissa bits of the rounding sum (integer ops, no floor()).
+//  - fast_sincos(x), x in radians: Cody & Waite (1980) reduction with a
+//    three-part pi/2 (33 + 33 + 53 bits: n*hi and n*mid are exact for
+//    |n| < 2^20). |error| < 1e-15 for |x| <= 1.6e6; beyond that the
+//    reduction loses exactness gradually. NaN/inf give NaN.
+//  - fast_sincos_quarter_turns(u) = sincos(pi/2 u): the reduction u - round(u)
+//    is exact, so it is shorter; callers that build the phase from pre-scaled
+//    coefficients (waves.cc) skip the Cody-Waite step.
+// fast_exp: reduction by ln 2, Taylor polynomial of degree 13, scaling by 2^n
+// through the exponent bits. fast_rsqrt: bit-level guess + Newton steps.
 #pragma once
 
 #include <bit>
-#include <cmath>
 #include <cstdint>
+
+// Double4 is internal to inline code of one build: without AVX, GCC's
+// "AVX vector argument without AVX enabled changes the ABI" note is moot.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
 
 namespace brisa {
 
-struct SinCos {
-  double sin;
-  double cos;
+/// Four doubles in one AVX register (GCC/Clang vector extension; two SSE
+/// registers without AVX). The sine/cosine kernels accept it as well as double.
+using Double4 = double __attribute__((vector_size(4 * sizeof(double))));
+
+template <class T>
+struct SinCosOf {
+  T sin;
+  T cos;
 };
+using SinCos = SinCosOf<double>;
 
 namespace fast_trig_detail {
 
-inline constexpr double kRoundMagic = 0x1.8p52;  // x + magic - magic = nearest integer (|x| < 2^51)
+using Uint4 = std::uint64_t __attribute__((vector_size(4 * sizeof(std::uint64_t))));
+template <class T>
+struct BitsOf;
+template <>
+struct BitsOf<double> {
+  using type = std::uint64_t;
+};
+template <>
+struct BitsOf<Double4> {
+  using type = Uint4;
+};
+
+inline constexpr double kRoundMagic = 0x1.8p52;  // (x + magic) - magic = nearest integer, |x| < 2^51
 
 inline constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
+inline constexpr double kPio2 = 0x1.921fb54442d18p+0;
 inline constexpr double kPio2Hi = 0x1.921fb544p+0;       // pi/2, first 33 bits
 inline constexpr double kPio2Mid = 0x1.0b4611a6p-34;     // next 33 bits
 inline constexpr double kPio2Lo = 0x1.3198a2e037073p-69;  // remainder
@@ -44,42 +71,91 @@ inline constexpr double kS2 = -0x1.a01a019e83a8fp-13;
 inline constexpr double kS3 = 0x1.71de3796878b1p-19;
 inline constexpr double kS4 = -0x1.ae600b00160cap-26;
 inline constexpr double kS5 = 0x1.5e0b190695154p-33;
-// cos r = 1 - z/2 + z^2 (C0 + C1 z + ... + C5 z^5).
-inline constexpr double kC0 = 0x1.5555555555555p-5;
-inline constexpr double kC1 = -0x1.6c16c16c16967p-10;
-inline constexpr double kC2 = 0x1.a01a019f4eaf1p-16;
-inline constexpr double kC3 = -0x1.27e4fa17d8c71p-22;
-inline constexpr double kC4 = 0x1.1eeb68e7eb073p-29;
-inline constexpr double kC5 = -0x1.907da2754caa9p-37;
+// cos r = 1 - z/2 + z^2 (C0 + C1 z + ... + C4 z^4).
+inline constexpr double kC0 = 0x1.5555555555437p-5;
+inline constexpr double kC1 = -0x1.6c16c16b614eep-10;
+inline constexpr double kC2 = 0x1.a019ff53a485cp-16;
+inline constexpr double kC3 = -0x1.27e25f4a1c6f4p-22;
+inline constexpr double kC4 = 0x1.1c81c295f2a13p-29;
+
+// Quarter-turn kernel, f in [-1/2, 1/2]: sin(pi/2 f) = f (Q0 + Q1 z + ... + Q6 z^6),
+// cos(pi/2 f) = 1 + z (P1 + P2 z + ... + P6 z^5), z = f^2 (fit errors 3e-18 / 2e-16).
+inline constexpr double kQS0 = 0x1.921fb54442d18p+0;
+inline constexpr double kQS1 = -0x1.4abbce625be41p-1;
+inline constexpr double kQS2 = 0x1.466bc677587e6p-4;
+inline constexpr double kQS3 = -0x1.32d2cce2e45acp-8;
+inline constexpr double kQS4 = 0x1.50782fd8a398ep-13;
+inline constexpr double kQS5 = -0x1.e3007048c4be0p-19;
+inline constexpr double kQS6 = 0x1.e3f30116690b2p-25;
+inline constexpr double kQC1 = -0x1.3bd3cc9be45dbp+0;
+inline constexpr double kQC2 = 0x1.03c1f081b4b6cp-2;
+inline constexpr double kQC3 = -0x1.55d3c7e1002f9p-6;
+inline constexpr double kQC4 = 0x1.e1f500921129cp-11;
+inline constexpr double kQC5 = -0x1.a6cc31a3f6d8cp-16;
+inline constexpr double kQC6 = 0x1.f4b4b12c513a0p-22;
 
 inline constexpr double kLog2e = 0x1.71547652b82fep+0;
 inline constexpr double kLn2Hi = 0x1.62e42fefa3800p-1;  // ln 2, first 42 bits
 inline constexpr double kLn2Lo = 0x1.ef35793c76730p-45;  // remainder
 
+// Applies the quadrant q = n mod 4 to sin/cos (sr, cr) of the remainder:
+// (sin, cos) = (sr,cr), (cr,-sr), (-sr,-cr), (-cr,sr) for q = 0..3. `rounded`
+// is the rounding sum x + magic whose low mantissa bits hold n (two's complement).
+template <class T>
+inline SinCosOf<T> apply_quadrant(const T& sr, const T& cr, const T& rounded) {
+  using U = typename BitsOf<T>::type;
+  const U q = std::bit_cast<U>(rounded);
+  const auto odd = (q & 1u) != 0u;  // bool, or a lane mask for Double4
+  const T s = odd ? cr : sr;
+  const T c = odd ? sr : cr;
+  const U sin_sign = (q & 2u) << 62;
+  const U cos_sign = ((q + 1u) & 2u) << 62;
+  return {std::bit_cast<T>(std::bit_cast<U>(s) ^ sin_sign), std::bit_cast<T>(std::bit_cast<U>(c) ^ cos_sign)};
+}
+
+// sin/cos of r + n pi/2, |r| <= pi/4 [rad].
+template <class T>
+inline SinCosOf<T> sincos_reduced(const T& r, const T& rounded) {
+  const T z = r * r;
+  const T z2 = z * z;
+  const T z4 = z2 * z2;
+  const T ps = ((kS0 + kS1 * z) + z2 * (kS2 + kS3 * z)) + z4 * (kS4 + kS5 * z);
+  const T pc = ((kC0 + kC1 * z) + z2 * (kC2 + kC3 * z)) + z4 * kC4;
+  return apply_quadrant<T>(r + (r * z) * ps, (1.0 - 0.5 * z) + z2 * pc, rounded);
+}
+
+// sin/cos of (f + n) pi/2, |f| <= 1/2 [quarter turns]: no multiplication by
+// pi/2 and a balanced Estrin tree (depth 6 after z) for the short critical path.
+template <class T>
+inline SinCosOf<T> sincos_reduced_quarter(const T& f, const T& rounded) {
+  const T z = f * f;
+  const T z2 = z * z;
+  const T z4 = z2 * z2;
+  const T ps = ((kQS0 + kQS1 * z) + z2 * (kQS2 + kQS3 * z)) + z4 * ((kQS4 + kQS5 * z) + z2 * kQS6);
+  const T pc = ((1.0 + kQC1 * z) + z2 * (kQC2 + kQC3 * z)) + z4 * ((kQC4 + kQC5 * z) + z2 * kQC6);
+  return apply_quadrant<T>(f * ps, pc, rounded);
+}
+
 }  // namespace fast_trig_detail
 
-/// sin(x) and cos(x), |error| < 4e-16 for |x| <= 1.6e6.
+/// sin(x) and cos(x), x in radians; |error| < 1e-15 for |x| <= 1.6e6.
 inline SinCos fast_sincos(double x) {
   using namespace fast_trig_detail;
-  const double n = (x * kTwoOverPi + kRoundMagic) - kRoundMagic;  // nearest quadrant count
+  const double rounded = x * kTwoOverPi + kRoundMagic;
+  const double n = rounded - kRoundMagic;  // nearest quadrant count
   const double r = ((x - n * kPio2Hi) - n * kPio2Mid) - n * kPio2Lo;
-  const double z = r * r;
-  const double z2 = z * z;
-  const double z4 = z2 * z2;
-  const double ps = ((kS0 + kS1 * z) + z2 * (kS2 + kS3 * z)) + z4 * (kS4 + kS5 * z);
-  const double pc = ((kC0 + kC1 * z) + z2 * (kC2 + kC3 * z)) + z4 * (kC4 + kC5 * z);
-  const double sr = r + (r * z) * ps;
-  const double cr = (1.0 - 0.5 * z) + z2 * pc;
-  // Quadrant n mod 4 = 0,1,2,3: (sin, cos) = (sr,cr), (cr,-sr), (-sr,-cr), (-cr,sr).
-  // m = n - 4 round(n/4) lies in {-2,...,2} (-1 = quadrant 3, +-2 = quadrant 2);
-  // no floor(): GCC does not vectorise it without -fno-trapping-math.
-  const double m = n - 4.0 * ((0.25 * n + kRoundMagic) - kRoundMagic);
-  const bool odd = std::abs(m) == 1.0;
-  const bool sin_neg = (m > 1.5) | (m < -0.5);
-  const bool cos_neg = (m > 0.5) | (m < -1.5);
-  const double s = odd ? cr : sr;
-  const double c = odd ? sr : cr;
-  return {sin_neg ? -s : s, cos_neg ? -c : c};
+  return sincos_reduced<double>(r, rounded);
+}
+
+/// sin(pi/2 u) and cos(pi/2 u): the angle in quarter turns (|u| < 2^51);
+/// |error| < 1e-15 relative to the exact value for the double u. T is
+/// double or Double4 (four angles at once, the same bits per lane).
+template <class T>
+inline SinCosOf<T> fast_sincos_quarter_turns(const T& u) {
+  using namespace fast_trig_detail;
+  const T rounded = u + kRoundMagic;
+  const T n = rounded - kRoundMagic;
+  return sincos_reduced_quarter<T>(u - n, rounded);  // u - n is exact (Sterbenz)
 }
 
 inline double fast_sin(double x) { return fast_sincos(x).sin; }
@@ -93,8 +169,8 @@ inline double fast_exp(double x) {
   // the constant through the polynomial, and the branches no longer vectorise.
   x = x + static_cast<double>(x < -708.0) * (-708.0 - x);
   x = x + static_cast<double>(x > 709.0) * (709.0 - x);
-  const double nm = x * kLog2e + kRoundMagic;  // low mantissa bits hold n
-  const double n = nm - kRoundMagic;
+  const double rounded = x * kLog2e + kRoundMagic;  // low mantissa bits hold n
+  const double n = rounded - kRoundMagic;
   const double r = (x - n * kLn2Hi) - n * kLn2Lo;  // |r| <= ln2/2
   // Taylor series of e^r to degree 13 (remainder < 2e-17), Estrin form.
   const double r2 = r * r;
@@ -110,22 +186,27 @@ inline double fast_exp(double x) {
   const double lo = (p01 + r2 * p23) + r4 * (p45 + r2 * p67);
   const double hi = (p89 + r2 * p1011) + r4 * p1213;
   const double e = lo + r8 * hi;
-  // 2^n: n sits in the low bits of nm (two's complement); add the bias, shift into the exponent.
-  const std::uint64_t bits = (std::bit_cast<std::uint64_t>(nm) + 1023u) << 52;
+  // 2^n: add the exponent bias to n (low bits of `rounded`) and shift it into place.
+  const std::uint64_t bits = (std::bit_cast<std::uint64_t>(rounded) + 1023u) << 52;
   return e * std::bit_cast<double>(bits);
 }
 
 /// 1/sqrt(x) for normal x > 0 (x = 0 gives a large finite value, so 0 * result
 /// = 0): bit-level first guess (Lomont 2003 style constant for doubles) and
-/// three Newton steps, relative error < 1e-15. Branch-free and vectorisable,
+/// four Newton steps, relative error < 1e-15. Branch-free and vectorisable,
 /// unlike std::sqrt, which keeps an errno branch unless -fno-math-errno.
 inline double fast_rsqrt(double x) {
   double y = std::bit_cast<double>(0x5fe6eb50c7b537a9ULL - (std::bit_cast<std::uint64_t>(x) >> 1));
   const double h = 0.5 * x;
+  // Relative error 3.4e-2 -> 2e-3, 5e-6, 3e-11, 1e-16 (written out: no inner loop for the vectoriser).
   y = y * (1.5 - h * y * y);
   y = y * (1.5 - h * y * y);
   y = y * (1.5 - h * y * y);
-  return y;
+  return y * (1.5 - h * y * y);
 }
 
 }  // namespace brisa
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif

@@ -10,9 +10,9 @@ namespace brisa {
 
 /// Spectral density S(omega) [m^2 s / rad], omega > 0 [rad/s].
 /// Pierson-Moskowitz (Pierson & Moskowitz 1964) in the H_s-T_p form of
-/// DNV-RP-C205 (2010) §3.5.5.1:
+/// DNV-RP-C205 (2010) §3.5.5:
 ///   S_PM = 5/16 H_s^2 w_p^4 w^-5 exp(-5/4 (w/w_p)^-4),  w_p = 2 pi / T_p.
-/// JONSWAP (Hasselmann et al. 1973), DNV-RP-C205 §3.5.5.2:
+/// JONSWAP (Hasselmann et al. 1973), DNV-RP-C205 §3.5.5:
 ///   S_J = A_g S_PM g^exp(-0.5 ((w - w_p) / (s w_p))^2),
 ///   A_g = 1 - 0.287 ln g,  s = 0.07 (w <= w_p), 0.09 (w > w_p).
 double spectral_density(const WaveSpectrumParams& p, double omega);

@@ -3,7 +3,10 @@
 #include "sim/fields/waves.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -12,6 +15,10 @@
 #include "core/units.h"
 #include "sim/fields/fast_trig.h"
 #include "sim/fields/spectrum.h"
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"  // Double4 in internal functions (see fast_trig.h)
+#endif
 
 namespace brisa {
 namespace {
@@ -43,89 +50,199 @@ double raised_cosine_quantile(double u) {
 // ---------------------------------------------------------------- evaluation
 
 // Per-call copy of the components at time t, zero-padded to a multiple of
-// kLanes so every loop runs whole vectors; fixed-size stack arrays.
+// kLanes so every loop runs whole vectors; fixed-size stack arrays. Phases
+// are kept in quarter turns (2/pi rad): fast_sincos_quarter_turns then needs
+// no Cody-Waite step. Phase of component i at reference point P0 = x + d:
+//   base_i + un_i d_n + ue_i d_e,  base_i = un_i x_n + ue_i x_e + u0_i.
 struct Components {
   int n4 = 0;              // padded count
   bool displaced = false;  // some horizontal displacement (q_i a_i != 0)
-  alignas(32) double kn[kMax];
-  alignas(32) double ke[kMax];
-  alignas(32) double kmag[kMax];
-  alignas(32) double inv_k[kMax];   // 1/|k|
-  alignas(32) double theta0[kMax];  // phase_i - omega_i t
-  alignas(32) double dn[kMax];      // q_i a_i khat_i: horizontal displacement amplitude
+  alignas(32) double u0[kMax];  // (phase_i - omega_i t) 2/pi
+  alignas(32) double un[kMax];  // k_i 2/pi [quarter turns/m]
+  alignas(32) double ue[kMax];
+  alignas(32) double dn[kMax];  // q_i a_i khat_i: horizontal displacement amplitude [m]
   alignas(32) double de[kMax];
   alignas(32) double a[kMax];
+  alignas(32) double kn[kMax];  // [rad/m]
+  alignas(32) double ke[kMax];
   alignas(32) double omega[kMax];
+  alignas(32) double kmag[kMax];   // |k|
+  alignas(32) double inv_k[kMax];  // 1/|k|
 };
 
-void prepare(const WaveField& w, double t, Components& c) {
-  const int n = std::clamp(w.n, 0, kMax);
-  c.n4 = (n + kLanes - 1) / kLanes * kLanes;
-  int any = 0;
-  for (int b = 0; b < c.n4; b += kLanes) {
-    for (int i = b; i < b + kLanes; ++i) {
-    const bool live = i < n;  // branch-free selects, the loop vectorises
-    const double kn = live ? w.kn[i] : 0.0;
-    const double ke = live ? w.ke[i] : 0.0;
-    const double a = live ? w.a[i] : 0.0;
-    const double om = live ? w.omega[i] : 0.0;
-    const double qa = live ? w.q[i] * w.a[i] : 0.0;
+// Phases at one query point, base_i above.
+struct PointPhases {
+  alignas(32) double base[kMax];
+};
+
+constexpr double kQuarterTurnsPerRad = 0x1.45f306dc9c883p-1;  // 2/pi
+
+// Restrict pointers (distinct objects): the elementwise loops auto-vectorise
+// without alias checks, at -O2 as well. kAll = false fills only what the
+// elevation needs (u0, un, ue, dn, de, a). With p, also the phases at the
+// query point (north, east) (point_phases() in the same loop).
+template <bool kAll = true, bool kPoint = true>
+void prepare(const WaveField* __restrict w, double t, Components* __restrict c, PointPhases* __restrict p,
+             double north, double east) {
+  const int n = std::clamp(w->n, 0, kMax);
+  const int n4 = (n + kLanes - 1) / kLanes * kLanes;
+  c->n4 = n4;
+  // Whole vectors: entries n..n4-1 are in bounds and zeroed below, whatever they hold.
+  for (int i = 0; i < n4; ++i) {
+    const double kn = w->kn[i];
+    const double ke = w->ke[i];
     const double k2 = kn * kn + ke * ke;
-    const double inv_k = fast_rsqrt(k2);  // finite for k2 = 0, where it multiplies zeros
-    const double km = k2 * inv_k;
-    const double f = qa * inv_k;  // q a / |k|
-    c.kn[i] = kn;
-    c.ke[i] = ke;
-    c.kmag[i] = km;
-    c.inv_k[i] = inv_k;
-    c.theta0[i] = (live ? w.phase[i] : 0.0) - om * t;
-    c.dn[i] = f * kn;
-    c.de[i] = f * ke;
-    c.a[i] = a;
-    c.omega[i] = om;
-    any |= qa != 0.0;
+    const double inv_k = fast_rsqrt(k2);          // finite for k2 = 0, where it multiplies zeros
+    const double f = w->q[i] * w->a[i] * inv_k;  // q a / |k|
+    const double u0 = (w->phase[i] - w->omega[i] * t) * kQuarterTurnsPerRad;
+    const double un = kn * kQuarterTurnsPerRad;
+    const double ue = ke * kQuarterTurnsPerRad;
+    c->u0[i] = u0;
+    c->un[i] = un;
+    c->ue[i] = ue;
+    if constexpr (kPoint) p->base[i] = (un * north + ue * east) + u0;  // as point_phases()
+    c->dn[i] = f * kn;
+    c->de[i] = f * ke;
+    c->a[i] = w->a[i];
+    if constexpr (kAll) {
+      c->kn[i] = kn;
+      c->ke[i] = ke;
+      c->omega[i] = w->omega[i];
+      c->kmag[i] = k2 * inv_k;
+      c->inv_k[i] = inv_k;
     }
   }
-  c.displaced = any != 0;
-}
-
-// sin and cos of theta_i at reference point (pn, pe), all components.
-void phase_sincos(const Components& c, double pn, double pe, double* s, double* co) {
-  for (int i = 0; i < c.n4; i += kLanes) {
-    for (int j = i; j < i + kLanes; ++j) {  // whole vectors: also vectorises at -O2
-      const SinCos sc = fast_sincos(c.kn[j] * pn + c.ke[j] * pe + c.theta0[j]);
-      s[j] = sc.sin;
-      co[j] = sc.cos;
-    }
+  for (int i = n; i < n4; ++i) {
+    c->u0[i] = c->un[i] = c->ue[i] = c->dn[i] = c->de[i] = c->a[i] = 0.0;
+    if constexpr (kPoint) p->base[i] = 0.0;
+    if constexpr (kAll) c->kn[i] = c->ke[i] = c->omega[i] = c->kmag[i] = c->inv_k[i] = 0.0;
   }
+  bool displaced = false;
+  for (int i = 0; i < n; ++i) displaced |= (w->q[i] * w->a[i] != 0.0);
+  c->displaced = displaced;
 }
 
-// sum_i x_i y_i in a fixed order (kLanes partial sums), so the result is the
-// same bits whether or not the compiler vectorises.
-double dot(const double* x, const double* y, int n4) {
-  double acc[kLanes] = {};
-  for (int i = 0; i < n4; i += kLanes)
-    for (int j = 0; j < kLanes; ++j) acc[j] += x[i + j] * y[i + j];
-  return (acc[0] + acc[1]) + (acc[2] + acc[3]);
+void point_phases(const Components* __restrict c, double north, double east, PointPhases* __restrict p) {
+  const int n4 = c->n4 / kLanes * kLanes;  // visibly a multiple of kLanes: no epilogue
+  for (int i = 0; i < n4; ++i) p->base[i] = (c->un[i] * north + c->ue[i] * east) + c->u0[i];
 }
 
-// Reference point P0 under horizontal point x: fixed-point iteration
-// P0 <- x + sum_i q_i a_i khat_i sin(theta_i(P0)) (inverse of Eq. 6). On
-// return s/co hold sin/cos of theta_i at the returned P0.
-struct Reference {
-  double north;
-  double east;
+// The component loops work on four components at a time in Double4 (the
+// fast_trig kernel takes it as well as double): sums keep kLanes partial sums
+// in one register, a fixed order, the same bits at any optimisation level.
+// (FP sums do not auto-vectorise without reassociation, and an auto-vectorised
+// sincos loop plus separate sums cost a store/reload per pass on the critical
+// path.)
+using Lanes = Double4;
+inline Lanes load(const double* p) {
+  Lanes v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+// Every lane = (v0 + v2) + (v1 + v3) (addition commutes: the same bits in
+// each lane); stays in the vector unit, so no broadcast before the next pass.
+inline Lanes lanes_total(const Lanes& v) {
+#if defined(__clang__)
+  const Lanes h = v + __builtin_shufflevector(v, v, 2, 3, 0, 1);
+  return h + __builtin_shufflevector(h, h, 1, 0, 3, 2);
+#else
+  using Index = std::int64_t __attribute__((vector_size(sizeof(Lanes))));
+  const Lanes h = v + __builtin_shuffle(v, Index{2, 3, 0, 1});
+  return h + __builtin_shuffle(h, Index{1, 0, 3, 2});
+#endif
+}
+inline double lane_sum(const Lanes& v) { return lanes_total(v)[0]; }
+
+// Offset d = P0 - x from the query point to its reference point [m], held in
+// every lane (ready for the next pass).
+struct OffsetLanes {
+  Lanes n;
+  Lanes e;
 };
-Reference invert(const Components& c, int iterations, double north, double east, double* s, double* co) {
-  Reference p{north, east};
-  if (c.displaced) {
-    for (int it = 0; it < iterations; ++it) {
-      phase_sincos(c, p.north, p.east, s, co);
-      p = {north + dot(c.dn, s, c.n4), east + dot(c.de, s, c.n4)};
-    }
+
+// sin/cos of the phases of block b (components b..b+3) at reference point x + d.
+template <bool kAtX>
+[[gnu::always_inline]] inline SinCosOf<Lanes> block_sincos(const Components& c, const PointPhases& p, int b,
+                                                           const OffsetLanes& d) {
+  Lanes u = load(p.base + b);
+  if constexpr (!kAtX) u = (u + load(c.un + b) * d.n) + load(c.ue + b) * d.e;
+  return fast_sincos_quarter_turns(u);
+}
+
+// The fixed-point update: sum_i q_i a_i khat_i sin theta_i(x + d).
+template <bool kAtX>
+[[gnu::always_inline]] inline OffsetLanes displacement(const Components& c, const PointPhases& p,
+                                                       const OffsetLanes& d) {
+  const Lanes s0 = block_sincos<kAtX>(c, p, 0, d).sin;
+  Lanes sn = load(c.dn) * s0;  // first block initialises: one add less on the critical path
+  Lanes se = load(c.de) * s0;
+  for (int b = kLanes; b < c.n4; b += kLanes) {
+    const Lanes s = block_sincos<kAtX>(c, p, b, d).sin;
+    sn += load(c.dn + b) * s;
+    se += load(c.de + b) * s;
   }
-  phase_sincos(c, p.north, p.east, s, co);
-  return p;
+  return {lanes_total(sn), lanes_total(se)};
+}
+
+bool inverts(const Components& c, int iterations) { return c.displaced && iterations > 0; }
+
+// Offset of the reference point P0 = x + d under x: fixed-point iteration of
+// the inverse of Eq. 6, d <- displacement(d), from d = 0.
+OffsetLanes invert(const Components& c, const PointPhases& p, int iterations) {
+  if (!inverts(c, iterations)) return OffsetLanes{};
+  OffsetLanes d = displacement<true>(c, p, OffsetLanes{});
+  for (int it = 1; it < iterations; ++it) d = displacement<false>(c, p, d);
+  return d;
+}
+
+// Calls f(b, sincos of block b) for every block at reference point x + d.
+template <class F>
+void for_blocks_at(const Components& c, const PointPhases& p, const OffsetLanes& d, bool at_x, F&& f) {
+  if (at_x) {
+    for (int b = 0; b < c.n4; b += kLanes) f(b, block_sincos<true>(c, p, b, d));
+  } else {
+    for (int b = 0; b < c.n4; b += kLanes) f(b, block_sincos<false>(c, p, b, d));
+  }
+}
+
+// Elevation and derivatives at x given the reference offset d (Eqs. 6-7 and
+// implicit differentiation through the inversion).
+SurfaceJet jet_at(const Components& c, const PointPhases& p, const OffsetLanes& d, bool at_x) {
+  // z(P0,t) = sum a cos th; grad_P0 z = -sum a k sin th; dz/dt|P0 = sum a w sin th.
+  // J = dP/dP0 = I - sum cos th (q a khat) k^T (symmetric); dP/dt|P0 = sum (q a khat) w cos th.
+  Lanes z{}, gn{}, ge{}, zt{}, jnn{}, jne{}, jee{}, ptn{}, pte{};
+  for_blocks_at(c, p, d, at_x, [&](int b, const SinCosOf<Lanes>& sc) {
+    const Lanes a = load(c.a + b);
+    const Lanes as = a * sc.sin;
+    const Lanes dcn = load(c.dn + b) * sc.cos;
+    const Lanes dce = load(c.de + b) * sc.cos;
+    const Lanes kn = load(c.kn + b);
+    const Lanes ke = load(c.ke + b);
+    const Lanes om = load(c.omega + b);
+    z += a * sc.cos;  // the same operations, in the same order, as elevation()
+    gn += kn * as;
+    ge += ke * as;
+    zt += om * as;
+    jnn += dcn * kn;
+    jne += dcn * ke;
+    jee += dce * ke;
+    ptn += dcn * om;
+    pte += dce * om;
+  });
+  const double gz_n = -lane_sum(gn);
+  const double gz_e = -lane_sum(ge);
+  const double j_nn = 1.0 - lane_sum(jnn);
+  const double j_ne = -lane_sum(jne);
+  const double j_ee = 1.0 - lane_sum(jee);
+  // det J >= (1 - Q)^2; the floor only matters at a cusp (Q = 1).
+  const double inv_det = 1.0 / std::max(j_nn * j_ee - j_ne * j_ne, 1e-12);
+  SurfaceJet out;
+  out.zeta = lane_sum(z);
+  out.dzeta_dn = (gz_n * j_ee - gz_e * j_ne) * inv_det;  // grad z^T J^-1
+  out.dzeta_de = (gz_e * j_nn - gz_n * j_ne) * inv_det;
+  // At fixed x: dP0/dt = -J^-1 dP/dt, so dz/dt = dz/dt|P0 - grad z^T J^-1 dP/dt.
+  out.dzeta_dt = lane_sum(zt) - (out.dzeta_dn * lane_sum(ptn) + out.dzeta_de * lane_sum(pte));
+  return out;
 }
 
 }  // namespace
@@ -182,87 +299,109 @@ double significant_height(const WaveField& w) {
 
 GerstnerPoint gerstner_point(const WaveField& w, double north0, double east0, double t) {
   Components c;
-  prepare(w, t, c);
-  alignas(32) double s[kMax];
-  alignas(32) double co[kMax];
-  phase_sincos(c, north0, east0, s, co);
-  return {north0 - dot(c.dn, s, c.n4), east0 - dot(c.de, s, c.n4), dot(c.a, co, c.n4)};
+  PointPhases p;
+  prepare<false>(&w, t, &c, &p, north0, east0);
+  if (c.n4 == 0) return {north0, east0, 0.0};
+  Lanes sn{}, se{}, z{};
+  for_blocks_at(c, p, OffsetLanes{}, true, [&](int b, const SinCosOf<Lanes>& sc) {
+    sn += load(c.dn + b) * sc.sin;
+    se += load(c.de + b) * sc.sin;
+    z += load(c.a + b) * sc.cos;
+  });
+  return {north0 - lane_sum(sn), east0 - lane_sum(se), lane_sum(z)};
 }
 
 double elevation(const WaveField& w, double north, double east, double t) {
   Components c;
-  prepare(w, t, c);
-  alignas(32) double s[kMax];
-  alignas(32) double co[kMax];
-  invert(c, w.inversion_iterations, north, east, s, co);
-  return dot(c.a, co, c.n4);
+  PointPhases p;
+  prepare<false>(&w, t, &c, &p, north, east);
+  if (c.n4 == 0) return 0.0;
+  const int iterations = w.inversion_iterations;
+  Lanes z{};
+  for_blocks_at(c, p, invert(c, p, iterations), !inverts(c, iterations),
+                [&](int b, const SinCosOf<Lanes>& sc) { z += load(c.a + b) * sc.cos; });
+  return lane_sum(z);
 }
 
 SurfaceJet surface_jet(const WaveField& w, double north, double east, double t) {
   Components c;
-  prepare(w, t, c);
-  alignas(32) double s[kMax];
-  alignas(32) double co[kMax];
-  invert(c, w.inversion_iterations, north, east, s, co);
-  // z(P0,t) = sum a cos th; grad_P0 z = -sum a k sin th; dz/dt|P0 = sum a w sin th.
-  // J = dP/dP0 = I - sum cos th (q a khat) k^T (symmetric); dP/dt|P0 = sum (q a khat) w cos th.
-  double zeta[kLanes] = {}, gn[kLanes] = {}, ge[kLanes] = {}, zt[kLanes] = {};
-  double jnn[kLanes] = {}, jne[kLanes] = {}, jee[kLanes] = {}, ptn[kLanes] = {}, pte[kLanes] = {};
-  for (int i = 0; i < c.n4; i += kLanes) {
-    for (int j = 0; j < kLanes; ++j) {
-      const int m = i + j;
-      const double as = c.a[m] * s[m];
-      const double dcn = c.dn[m] * co[m];
-      const double dce = c.de[m] * co[m];
-      zeta[j] += c.a[m] * co[m];
-      gn[j] += c.kn[m] * as;
-      ge[j] += c.ke[m] * as;
-      zt[j] += c.omega[m] * as;
-      jnn[j] += dcn * c.kn[m];
-      jne[j] += dcn * c.ke[m];
-      jee[j] += dce * c.ke[m];
-      ptn[j] += dcn * c.omega[m];
-      pte[j] += dce * c.omega[m];
-    }
-  }
-  const auto total = [](const double* v) { return (v[0] + v[1]) + (v[2] + v[3]); };
-  const double gz_n = -total(gn);
-  const double gz_e = -total(ge);
-  const double j_nn = 1.0 - total(jnn);
-  const double j_ne = -total(jne);
-  const double j_ee = 1.0 - total(jee);
-  // det J >= (1 - Q)^2; the floor only matters at a cusp (Q = 1).
-  const double inv_det = 1.0 / std::max(j_nn * j_ee - j_ne * j_ne, 1e-12);
-  SurfaceJet out;
-  out.zeta = total(zeta);
-  out.dzeta_dn = (gz_n * j_ee - gz_e * j_ne) * inv_det;  // grad z^T J^-1
-  out.dzeta_de = (gz_e * j_nn - gz_n * j_ne) * inv_det;
-  // At fixed x: dP0/dt = -J^-1 dP/dt, so dz/dt = dz/dt|P0 - grad z^T J^-1 dP/dt.
-  out.dzeta_dt = total(zt) - (out.dzeta_dn * total(ptn) + out.dzeta_de * total(pte));
-  return out;
+  PointPhases p;
+  prepare(&w, t, &c, &p, north, east);
+  if (c.n4 == 0) return {};
+  const int iterations = w.inversion_iterations;
+  return jet_at(c, p, invert(c, p, iterations), !inverts(c, iterations));
 }
+
+void surface_jets(const WaveField& w, std::span<const Vec2> points, double t, std::span<SurfaceJet> out) {
+  const std::size_t count = std::min(points.size(), out.size());
+  Components c;
+  prepare<true, false>(&w, t, &c, nullptr, 0.0, 0.0);
+  if (c.n4 == 0) {
+    std::fill_n(out.begin(), count, SurfaceJet{});
+    return;
+  }
+  const int iterations = w.inversion_iterations;
+  const bool at_x = !inverts(c, iterations);
+  constexpr std::size_t kBatch = 8;  // points in flight: independent chains for the out-of-order core
+  PointPhases p[kBatch];
+  OffsetLanes d[kBatch];
+  for (std::size_t first = 0; first < count; first += kBatch) {
+    const std::size_t m = std::min(kBatch, count - first);
+    for (std::size_t k = 0; k < m; ++k) {
+      point_phases(&c, points[first + k].x(), points[first + k].y(), &p[k]);
+      d[k] = OffsetLanes{};
+    }
+    if (!at_x) {  // the same steps as invert(), interleaved over the points
+      for (std::size_t k = 0; k < m; ++k) d[k] = displacement<true>(c, p[k], OffsetLanes{});
+      for (int it = 1; it < iterations; ++it) {
+        for (std::size_t k = 0; k < m; ++k) d[k] = displacement<false>(c, p[k], d[k]);
+      }
+    }
+    for (std::size_t k = 0; k < m; ++k) out[first + k] = jet_at(c, p[k], d[k], at_x);
+  }
+}
+
+namespace {
+
+// Airy deep water at the reference point x + d, depth below the local surface:
+// u = a w khat cos th e^{-k depth}, w_up = a w sin th e^{-k depth}; NED down = -up.
+Vec3 velocity_at(const Components& c, const PointPhases& p, const OffsetLanes& d, bool at_x, double depth) {
+  alignas(32) double aw[kMax];  // a w e^{-k depth} (auto-vectorised loop)
+  const int n4 = c.n4 / kLanes * kLanes;
+  for (int i = 0; i < n4; ++i) aw[i] = c.a[i] * c.omega[i] * fast_exp(-c.kmag[i] * depth);
+  Lanes un{}, ue{}, wd{};
+  for_blocks_at(c, p, d, at_x, [&](int b, const SinCosOf<Lanes>& sc) {
+    const Lanes awb = load(aw + b);
+    const Lanes h = awb * sc.cos * load(c.inv_k + b);  // times k_i: a w khat cos e
+    un += h * load(c.kn + b);
+    ue += h * load(c.ke + b);
+    wd -= awb * sc.sin;
+  });
+  return {lane_sum(un), lane_sum(ue), lane_sum(wd)};
+}
+
+}  // namespace
 
 Vec3 orbital_velocity(const WaveField& w, double north, double east, double depth_m, double t) {
   Components c;
-  prepare(w, t, c);
-  alignas(32) double s[kMax];
-  alignas(32) double co[kMax];
-  invert(c, w.inversion_iterations, north, east, s, co);
-  const double d = std::max(depth_m, 0.0);
-  // Airy deep water: u = a w khat cos th e^{-k d}, w_up = a w sin th e^{-k d}.
-  double un[kLanes] = {}, ue[kLanes] = {}, wd[kLanes] = {};
-  for (int i = 0; i < c.n4; i += kLanes) {
-    for (int j = 0; j < kLanes; ++j) {
-      const int m = i + j;
-      const double aw = c.a[m] * c.omega[m] * fast_exp(-c.kmag[m] * d);
-      const double h = aw * co[m] * c.inv_k[m];  // times k -> a w khat cos e
-      un[j] += h * c.kn[m];
-      ue[j] += h * c.ke[m];
-      wd[j] -= aw * s[m];  // NED: down = -up
-    }
-  }
-  const auto total = [](const double* v) { return (v[0] + v[1]) + (v[2] + v[3]); };
-  return {total(un), total(ue), total(wd)};
+  PointPhases p;
+  prepare(&w, t, &c, &p, north, east);
+  if (c.n4 == 0) return Vec3::Zero();
+  const int iterations = w.inversion_iterations;
+  return velocity_at(c, p, invert(c, p, iterations), !inverts(c, iterations), std::max(depth_m, 0.0));
+}
+
+Vec3 orbital_velocity_at(const WaveField& w, double north, double east, double down_m, double t) {
+  Components c;
+  PointPhases p;
+  prepare(&w, t, &c, &p, north, east);
+  if (c.n4 == 0) return Vec3::Zero();
+  const int iterations = w.inversion_iterations;
+  const OffsetLanes d = invert(c, p, iterations);
+  const bool at_x = !inverts(c, iterations);
+  Lanes z{};
+  for_blocks_at(c, p, d, at_x, [&](int b, const SinCosOf<Lanes>& sc) { z += load(c.a + b) * sc.cos; });
+  return velocity_at(c, p, d, at_x, std::max(down_m + lane_sum(z), 0.0));  // depth below zeta
 }
 
 }  // namespace brisa

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 
 #include "core/types.h"
 
@@ -80,11 +81,22 @@ double elevation(const WaveField& w, double north, double east, double t);
 /// differentiation through the inversion; zeta equals elevation()).
 SurfaceJet surface_jet(const WaveField& w, double north, double east, double t);
 
+/// surface_jet at several points at one time: out[i] for points[i] = (north,
+/// east), the same bits as single calls; shares the per-time setup and keeps
+/// several points in flight (faster than separate calls). Uses
+/// min(points.size(), out.size()) entries.
+void surface_jets(const WaveField& w, std::span<const Vec2> points, double t, std::span<SurfaceJet> out);
+
 /// Water-particle velocity (NED) at a horizontal point and depth below the
 /// local surface [m >= 0], deep-water decay e^{-k depth}.
 /// Linear (Airy) kinematics at the phase of the inverted reference point:
 /// horizontal sum a w khat cos(theta) e^{-k d}, down -sum a w sin(theta) e^{-k d}.
 /// Negative depths are treated as 0.
 Vec3 orbital_velocity(const WaveField& w, double north, double east, double depth_m, double t);
+
+/// orbital_velocity at the NED point (north, east, down): the depth below the
+/// local surface is down + zeta(north, east) (clamped >= 0). One inversion
+/// serves both, so this is cheaper than elevation() + orbital_velocity().
+Vec3 orbital_velocity_at(const WaveField& w, double north, double east, double down_m, double t);
 
 }  // namespace brisa
