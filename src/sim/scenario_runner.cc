@@ -28,15 +28,6 @@ World make_world(const Scenario& s, double gravity_mps2) {
   return w;
 }
 
-StartPose start_pose(const Scenario& s) {
-  StartPose p;
-  p.north_m = s.start.north_m;
-  p.east_m = s.start.east_m;
-  p.heading_rad = s.start.heading_rad;
-  p.surge_mps = s.start.surge_mps;
-  return p;
-}
-
 Scenario with_seed(Scenario s, std::uint64_t seed) {
   s.seed = seed;
   s.waves.spectrum.seed = derive_seed(seed, kWaveSeedStream);
@@ -51,7 +42,7 @@ ScenarioRunner::ScenarioRunner(const Scenario& s, const BoatModel& m)
     throw std::invalid_argument("only the scripted controller is supported");
   if (!(s.dt_s > 0.0) || !(s.duration_s > 0.0) || !(s.output.log_period_s > 0.0))
     throw std::invalid_argument("dt_s, duration_s and output.log_period_s must be > 0");
-  sim_.reset(initial_state(m, start_pose(s), s.seed));
+  sim_.reset(initial_state(m, s.start, s.seed));
   n_steps_ = step_index(s.duration_s, s.dt_s);
   for (const auto& c : s.controller.commands) command_steps_.push_back(step_index(c.t_s, s.dt_s));
   for (const auto& e : s.events) event_steps_.push_back(step_index(e.t_s, s.dt_s));

@@ -24,8 +24,6 @@ std::int64_t step_index(double t_s, double dt_s);
 /// gravity for the wave dispersion comes from the boat.
 World make_world(const Scenario& s, double gravity_mps2);
 
-StartPose start_pose(const Scenario& s);
-
 /// s with another seed: also re-derives the wave-phase seed exactly as the
 /// scenario parser does (so the resolved file reads back to the same run).
 Scenario with_seed(Scenario s, std::uint64_t seed);

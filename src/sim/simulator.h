@@ -12,13 +12,6 @@
 
 namespace brisa {
 
-/// Initial pose and speed of a boat.
-struct StartPose {
-  double north_m = 0.0, east_m = 0.0;
-  double heading_rad = 0.0;
-  double surge_mps = 0.0;
-};
-
 /// A state at rest in calm-water hydrostatic equilibrium (draft, heel and
 /// trim from the boat file), at the given pose; RNG seeded with seed.
 BoatState initial_state(const BoatModel& m, const StartPose& pose, std::uint64_t seed);

@@ -20,6 +20,13 @@ struct BoatState {
   Rng rng;                        ///< sensor-noise stream of this boat
 };
 
+/// Initial pose and speed of a boat (scenario `start:`).
+struct StartPose {
+  double north_m = 0.0, east_m = 0.0;
+  double heading_rad = 0.0;
+  double surge_mps = 0.0;
+};
+
 /// Actuator targets (the servo / winch move toward them at their rates).
 struct Actuation {
   double rudder_rad = 0.0;  ///< clipped to +-rudder max

@@ -9,14 +9,9 @@
 #include <vector>
 
 #include "sim/fields/waves.h"
+#include "sim/state.h"
 
 namespace brisa {
-
-struct ScenarioStart {
-  double north_m = 0.0, east_m = 0.0;
-  double heading_rad = 0.0;
-  double surge_mps = 0.0;
-};
 
 enum class WindModel { constant, gusty, timeseries, guanabara };
 
@@ -83,7 +78,7 @@ struct Scenario {
   double dt_s = 0.01;
   std::uint64_t seed = 0;
   double origin_lat_deg = -22.87, origin_lon_deg = -43.15;
-  ScenarioStart start;
+  StartPose start;
   ScenarioWind wind;
   ScenarioWaves waves;
   ScenarioCurrent current;

@@ -81,7 +81,7 @@ void read_seed(YamlMap& m, std::uint64_t& seed) {
     seed = v;
 }
 
-void read_start(YamlMap& m, ScenarioStart& s) {
+void read_start(YamlMap& m, StartPose& s) {
   m("north_m", s.north_m);
   m("east_m", s.east_m);
   read_deg(m, "heading_deg", s.heading_rad);
