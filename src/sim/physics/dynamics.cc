@@ -1,6 +1,7 @@
 #include "sim/physics/dynamics.h"
 
 #include <cmath>
+#include <span>
 
 #include "core/rotation.h"
 #include "sim/fields/fast_trig.h"
@@ -64,10 +65,11 @@ void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, 
   if (!c.surface) return;
   for (int i = 0; i < m.n_strips; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const Vec3 p = body_point_n(s, R, m.strip_pos[k]);
-    c.p0[k] = p.head<2>();
-    c.jet[k] = surface_jet(w.waves, p.x(), p.y(), s.time_s);
+    c.p0[k] = body_point_n(s, R, m.strip_pos[k]).head<2>();
   }
+  const auto n = static_cast<std::size_t>(m.n_strips);
+  surface_jets(w.waves, std::span<const Vec2>(c.p0.data(), n), s.time_s,
+               std::span<SurfaceJet>(c.jet.data(), n));
   // linear (Airy) kinematics: orbital velocity decays with depth below still water
   const auto orbital_at = [&](const Vec3& r_b) {
     const Vec3 p = body_point_n(s, R, r_b);
