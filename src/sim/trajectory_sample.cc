@@ -9,12 +9,7 @@ namespace brisa {
 ApparentWind apparent_wind_at_ce(const BoatState& s, const StepData& d) {
   const Vec3 v = s.nu.head<3>();
   const Vec3 omega = s.nu.tail<3>();
-  const Vec3 flow = d.R.transpose() * d.wind_at_ce_n - (v + omega.cross(d.sail.point));
-  ApparentWind aw;
-  aw.speed_mps = std::hypot(flow.x(), flow.y());
-  // comes FROM the opposite of where the air goes; calm -> 0 (not atan2(-0, -0) = -pi)
-  aw.angle_rad = aw.speed_mps > 0.0 ? std::atan2(-flow.y(), -flow.x()) : 0.0;
-  return aw;
+  return deck_plane_wind(d.R.transpose() * d.wind_at_ce_n - (v + omega.cross(d.sail.point)));
 }
 
 double compass_out_deg(double rad) {

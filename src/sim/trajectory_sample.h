@@ -5,6 +5,7 @@
 #pragma once
 
 #include "sim/sensors/readings.h"
+#include "sim/sensors/wind_sensor.h"
 #include "sim/simulator.h"
 
 namespace brisa {
@@ -26,13 +27,6 @@ struct TrajectorySample {
   int propeller_cmd = 0;
   int waypoints_reached = 0;
   SensorReadings sensors;  ///< latest sensor readings (held between samples)
-};
-
-/// Apparent wind in the deck plane: speed [m/s] and the angle it comes FROM
-/// relative to the bow [rad] (0 head to wind, +pi/2 from starboard, pi dead run).
-struct ApparentWind {
-  double speed_mps = 0.0;
-  double angle_rad = 0.0;
 };
 
 /// From the true wind at the sail's centre of effort (StepData) minus the

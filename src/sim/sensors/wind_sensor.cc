@@ -8,15 +8,18 @@
 
 namespace brisa {
 
+ApparentWind deck_plane_wind(const Vec3& va) {
+  ApparentWind a;
+  a.speed_mps = std::hypot(va.x(), va.y());  // deck plane
+  // the air goes along va, so it comes from -va; calm -> 0 (not atan2(-0, -0) = -pi)
+  a.angle_rad = a.speed_mps > 0.0 ? wrap_pi(std::atan2(-va.y(), -va.x())) : 0.0;
+  return a;
+}
+
 ApparentWind apparent_wind_at(const World& w, const BoatState& s, const Mat3& R, const Vec3& r_b) {
   // true wind at the sensor height, into body axes, minus the sensor's own velocity
   const Vec3 wind_n = w.wind.at_height(point_height(s, R, r_b));
-  const Vec3 va = R.transpose() * wind_n - point_velocity_b(s, r_b);
-  ApparentWind a;
-  a.speed_mps = std::hypot(va.x(), va.y());  // deck plane
-  // the air goes along va, so it comes from -va
-  a.angle_rad = a.speed_mps > 0.0 ? wrap_pi(std::atan2(-va.y(), -va.x())) : 0.0;
-  return a;
+  return deck_plane_wind(R.transpose() * wind_n - point_velocity_b(s, r_b));
 }
 
 void sample_wind_sensor(const SensorParams& p, const World& w, const BoatState& s, const Mat3& R,

@@ -20,6 +20,10 @@ struct ApparentWind {
   double angle_rad = 0.0;  ///< (-pi, pi], 0 when the speed is 0
 };
 
+/// Speed and from-angle of an apparent flow given in body axes (where the
+/// air goes), projected on the deck plane.
+ApparentWind deck_plane_wind(const Vec3& flow_b);
+
 /// Noise-free apparent wind at body point r_b (R = body -> NED).
 ApparentWind apparent_wind_at(const World& w, const BoatState& s, const Mat3& R, const Vec3& r_b);
 
