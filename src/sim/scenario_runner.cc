@@ -9,10 +9,6 @@
 
 namespace brisa {
 
-namespace {
-constexpr std::uint64_t kWaveSeedStream = 1;  // must match scenario_yaml.cc (tested)
-}  // namespace
-
 std::int64_t step_index(double t_s, double dt_s) {
   const double k = std::ceil(t_s / dt_s - 1e-6);
   return k > 0.0 ? static_cast<std::int64_t>(k) : 0;

@@ -68,6 +68,9 @@ struct ScenarioOutput {
   bool forces = false;
 };
 
+/// derive_seed() stream of the wave phases: spectrum.seed = derive_seed(seed, kWaveSeedStream).
+inline constexpr std::uint64_t kWaveSeedStream = 1;
+
 struct Scenario {
   std::string file;  ///< path of the scenario file
   int version = 1;

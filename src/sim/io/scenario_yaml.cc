@@ -16,8 +16,6 @@ namespace brisa {
 
 namespace {
 
-constexpr std::uint64_t kWaveSeedStream = 1;  // derive_seed stream of the wave phases
-
 using Words = std::initializer_list<std::string_view>;
 
 std::string join(Words words, std::string_view sep) {
