@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/fast_trig.h"
+
 namespace brisa {
 
 namespace {
@@ -34,10 +36,8 @@ Mat3 tzyx(double phi, double theta) {
 }
 
 Attitude attitude(double phi, double theta, double psi) {
-  const double cphi = std::cos(phi), sphi = std::sin(phi);
-  const double cth = std::cos(theta), sth = std::sin(theta);
-  return {rzyx_from(cphi, sphi, cth, sth, std::cos(psi), std::sin(psi)),
-          tzyx_from(cphi, sphi, cth, sth)};
+  const SinCos a = fast_sincos(phi), b = fast_sincos(theta), c = fast_sincos(psi);
+  return {rzyx_from(a.cos, a.sin, b.cos, b.sin, c.cos, c.sin), tzyx_from(a.cos, a.sin, b.cos, b.sin)};
 }
 
 }  // namespace brisa

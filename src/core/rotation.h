@@ -23,7 +23,8 @@ Mat3 rzyx(double phi, double theta, double psi);
 /// Singular at theta = +-90 deg; callers keep |theta| away from it.
 Mat3 tzyx(double phi, double theta);
 
-/// Rotation matrix and Euler-rate map from precomputed sines and cosines.
+/// Rotation matrix and Euler-rate map together, from fast sines and cosines
+/// (core/fast_trig.h, |error| < 1e-15): the physics hot path.
 struct Attitude {
   Mat3 R;  ///< body -> NED
   Mat3 T;  ///< body rates -> Euler rates

@@ -38,6 +38,12 @@ TEST(Rotation, EulerRatesOfPureYawRate) {
   EXPECT_NEAR(rates.z(), 0.5, 1e-12);
 }
 
+TEST(Rotation, FastAttitudeMatchesReferenceMatrices) {
+  const Attitude a = attitude(0.3, -0.2, 2.5);
+  EXPECT_TRUE(a.R.isApprox(rzyx(0.3, -0.2, 2.5), 1e-14));
+  EXPECT_TRUE(a.T.isApprox(tzyx(0.3, -0.2), 1e-14));
+}
+
 TEST(Units, WrapPi) {
   EXPECT_NEAR(wrap_pi(3.0 * kPi), kPi, 1e-12);
   EXPECT_NEAR(wrap_pi(-kPi), kPi, 1e-12);

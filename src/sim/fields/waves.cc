@@ -13,7 +13,7 @@
 
 #include "core/rng.h"
 #include "core/units.h"
-#include "sim/fields/fast_trig.h"
+#include "core/fast_trig.h"
 #include "sim/fields/spectrum.h"
 
 #if defined(__GNUC__) && !defined(__clang__)

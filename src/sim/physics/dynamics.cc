@@ -4,7 +4,7 @@
 #include <span>
 
 #include "core/rotation.h"
-#include "sim/fields/fast_trig.h"
+#include "core/fast_trig.h"
 #include "sim/physics/foil.h"
 #include "sim/physics/hull.h"
 #include "sim/physics/hydrostatics.h"
@@ -29,19 +29,6 @@ inline Vec3 boom_direction(double boom_rad) {
   return {-b.cos, b.sin, 0.0};
 }
 
-// Rzyx and Tzyx (Fossen 2021, Ch. 2) from fast sines and cosines.
-void fast_attitude(const Vec6& eta, Mat3& R, Mat3& T) {
-  const SinCos a = fast_sincos(eta[3]), b = fast_sincos(eta[4]), c = fast_sincos(eta[5]);
-  const double cphi = a.cos, sphi = a.sin, cth = b.cos, sth = b.sin, cpsi = c.cos, spsi = c.sin;
-  R << cpsi * cth, -spsi * cphi + cpsi * sth * sphi, spsi * sphi + cpsi * cphi * sth,
-       spsi * cth, cpsi * cphi + sphi * sth * spsi, -cpsi * sphi + sth * spsi * cphi,
-       -sth, cth * sphi, cth * cphi;
-  const double icth = 1.0 / cth;
-  T << 1.0, sphi * sth * icth, cphi * sth * icth,
-       0.0, cphi, -sphi,
-       0.0, sphi * icth, cphi * icth;
-}
-
 double sail_ce_height(const BoatModel& m, const BoatState& s, const Mat3& R) {
   const Vec3 ce = m.boom_pivot + m.sail_ce_along * boom_direction(s.boom_rad) +
                   m.sail_ce_above * Vec3(0.0, 0.0, -1.0);
@@ -51,8 +38,7 @@ double sail_ce_height(const BoatModel& m, const BoatState& s, const Mat3& R) {
 }  // namespace
 
 void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, StepCache& c) {
-  Mat3 R, T;
-  fast_attitude(s.eta, R, T);
+  const Mat3 R = attitude(s.eta[3], s.eta[4], s.eta[5]).R;
   c.t0 = s.time_s;
   c.shear_h0 = std::max(sail_ce_height(m, s, R), WindField::kMinHeight);
   c.shear_f0 = w.wind.shear_factor(c.shear_h0);
@@ -91,7 +77,9 @@ void forward(const BoatModel& m, const World& w, const BoatState& s, const StepC
   const Vec3 omega = s.nu.tail<3>();
 
   // kinematics: eta_dot = J(eta) nu (Fossen 2021, Ch. 2)
-  fast_attitude(s.eta, d.R, d.T);
+  const Attitude att = attitude(s.eta[3], s.eta[4], s.eta[5]);
+  d.R = att.R;
+  d.T = att.T;
   const Mat3& R = d.R;
   const Vec3 down_b = R.row(2).transpose();  // NED z axis in body axes
   d.eta_dot.head<3>() = R * v;
