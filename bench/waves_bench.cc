@@ -7,7 +7,7 @@
 #include <array>
 #include <cmath>
 
-#include "sim/fields/fast_trig.h"
+#include "core/fast_trig.h"
 #include "sim/fields/waves.h"
 
 namespace brisa {
