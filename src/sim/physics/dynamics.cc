@@ -1,5 +1,6 @@
 #include "sim/physics/dynamics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <span>
 
@@ -136,7 +137,8 @@ void forward(const BoatModel& m, const World& w, const BoatState& s, const StepC
   const Vec3 boom_dir(-b.cos, b.sin, 0.0);
   d.sail.point = m.boom_pivot + m.sail_ce_along * boom_dir - m.sail_ce_above * Vec3::UnitZ();
   {
-    const double height = -(s.eta[2] + R.row(2).dot(d.sail.point));
+    // height above still water, held at the profile floor (as WindField::shear_factor)
+    const double height = std::max(-(s.eta[2] + R.row(2).dot(d.sail.point)), WindField::kMinHeight);
     const double shear = c.shear_f0 * (1.0 + w.wind.shear_exponent * (height - c.shear_h0) / c.shear_h0);
     d.wind_at_ce_n = shear * w.wind.velocity_ref_n;
     const Vec3 flow = R.transpose() * d.wind_at_ce_n - (v + omega.cross(d.sail.point));

@@ -1,0 +1,56 @@
+#include "sim/physics/dynamics.h"
+
+#include <gtest/gtest.h>
+
+#include "core/units.h"
+#include "support/eboat.h"
+
+namespace brisa {
+namespace {
+
+using testing::eboat;
+using testing::wind_world;
+
+TEST(Dynamics, WindAtTheSailFollowsTheShearProfile) {
+  const World w = wind_world(12.0, 90.0);
+  BoatState s = initial_state(eboat(), {}, 0);
+  StepData d;
+  forward(eboat(), w, s, d);
+  const double h = -(s.eta[2] + d.R.row(2).dot(d.sail.point));
+  EXPECT_GT(h, 1.5);  // CE ~1.9 m above the water
+  EXPECT_TRUE(d.wind_at_ce_n.isApprox(w.wind.at_height(h), 1e-12));
+  EXPECT_LT(d.wind_at_ce_n.norm(), w.wind.speed_ref());  // below the 10 m reference speed
+}
+
+TEST(Dynamics, CapsizedSailUnderwaterNeverSeesReversedWind) {
+  const World w = wind_world(20.0, 90.0);
+  BoatState s = initial_state(eboat(), {}, 0);
+  s.eta[3] = deg2rad(175.0);  // upside down: the centre of effort is under water
+  StepCache c;
+  prepare_step_cache(eboat(), w, s, c);
+  s.eta[3] = deg2rad(179.0);  // a later RK4 stage of the same step
+  StepData d;
+  forward(eboat(), w, s, c, d);
+  EXPECT_GE(d.wind_at_ce_n.dot(w.wind.velocity_ref_n), 0.0);
+}
+
+TEST(Dynamics, TotalIsTheSumOfTheTerms) {
+  const World w = wind_world(15.0, 60.0);
+  BoatState s = initial_state(eboat(), {}, 0);
+  s.nu << 1.5, 0.2, 0.05, 0.1, -0.05, 0.2;
+  s.rudder_rad = 0.2;
+  s.boom_rad = -0.5;
+  s.sheet_limit_rad = 0.6;
+  s.propeller_level = 2;
+  StepData d;
+  forward(eboat(), w, s, d);
+  const ForceTerms& f = d.tau;
+  const Vec6 sum = f.gravity + f.buoyancy + f.hull_damping + f.rigid_body_coriolis + f.added_mass_coriolis +
+                   f.current_inertia + f.sail + f.rudder + f.keel + f.propeller;
+  EXPECT_TRUE(f.total.isApprox(sum, 1e-12));
+  EXPECT_TRUE(((eboat().m_rb + eboat().m_a) * d.nu_dot).isApprox(f.total, 1e-9));
+  EXPECT_NEAR(f.propeller[0], eboat().thrust(2), 1e-12);
+}
+
+}  // namespace
+}  // namespace brisa
