@@ -22,7 +22,7 @@ class Simulator {
 
   void reset(const BoatState& s) { state_ = s; }
   /// Advances one physics step with the given actuator commands.
-  void step(const Actuation& a) { brisa::step(*model_, world_, a, dt_, state_, data_, scratch_); }
+  void step(const Actuation& a) { brisa::step(*model_, world_, a, dt_, state_, data_); }
   /// Recomputes StepData for the current state (exact surface), e.g. for logging.
   void refresh_data();
 
@@ -40,7 +40,6 @@ class Simulator {
   double dt_;
   BoatState state_;
   StepData data_;
-  StepData scratch_;
 };
 
 }  // namespace brisa

@@ -72,8 +72,14 @@ void forward(const BoatModel& m, const World& w, const BoatState& s, StepData& d
   forward(m, w, s, c, d);
 }
 
-void forward(const BoatModel& m, const World& w, const BoatState& s, const StepCache& c,
-             StepData& d) {
+namespace {
+
+// All forces and the derivative into d (see forward()). Inlined into both
+// callers: derivative() passes a local StepData whose unread stores the
+// compiler drops, so the inner RK4 stages pay only for what they use.
+inline __attribute__((always_inline)) void evaluate_forces(const BoatModel& m, const World& w,
+                                                           const BoatState& s, const StepCache& c,
+                                                           StepData& d) {
   const Vec3 v = s.nu.head<3>();
   const Vec3 omega = s.nu.tail<3>();
 
@@ -88,8 +94,10 @@ void forward(const BoatModel& m, const World& w, const BoatState& s, const StepC
 
   // relative velocity nu_r = nu - nu_c (irrotational current, Fossen 2021, Ch. 10)
   const Vec3 v_c = R.transpose() * w.current.velocity_n;
-  d.nu_r.head<3>() = v - v_c;
-  d.nu_r.tail<3>() = omega;
+  Vec6 nu_r;  // a local: only values, never d's members, go to out-of-line calls
+  nu_r.head<3>() = v - v_c;
+  nu_r.tail<3>() = omega;
+  d.nu_r = nu_r;
 
   // gravity at the CG
   d.tau.gravity = wrench(m.r_g, m.mass_kg * m.gravity * down_b);
@@ -121,10 +129,10 @@ void forward(const BoatModel& m, const World& w, const BoatState& s, const StepC
   d.wave_elevation_m = zeta_sum / m.n_strips;
 
   // hull hydrodynamics: damping and Coriolis terms (paper Eq. 1)
-  d.tau.hull_damping = hull_damping(m, d.nu_r);
+  d.tau.hull_damping = hull_damping(m, nu_r);
   d.tau.rigid_body_coriolis = -rigid_body_coriolis(m, s.nu);
   if (m.added_mass_coriolis) {
-    d.tau.added_mass_coriolis = -added_mass_coriolis(m, d.nu_r);
+    d.tau.added_mass_coriolis = -added_mass_coriolis(m, nu_r);
   } else {
     d.tau.added_mass_coriolis.setZero();
   }
@@ -173,6 +181,22 @@ void forward(const BoatModel& m, const World& w, const BoatState& s, const StepC
   d.boom_moment_gravity = -m.boom_cg_along * (boom_dir.x() * w_b.y() - boom_dir.y() * w_b.x());
   d.boom_accel = (d.boom_moment_aero + d.boom_moment_gravity - m.boom_damping * s.boom_rate_radps) /
                  m.boom_inertia;
+}
+
+}  // namespace
+
+void forward(const BoatModel& m, const World& w, const BoatState& s, const StepCache& c,
+             StepData& d) {
+  evaluate_forces(m, w, s, c, d);
+}
+
+void derivative(const BoatModel& m, const World& w, const BoatState& s, const StepCache& c,
+                StateDerivative& out) {
+  StepData d;
+  evaluate_forces(m, w, s, c, d);
+  out.eta_dot = d.eta_dot;
+  out.nu_dot = d.nu_dot;
+  out.boom_accel = d.boom_accel;
 }
 
 }  // namespace brisa

@@ -40,7 +40,16 @@ void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, 
 void forward(const BoatModel& m, const World& w, const BoatState& s, const StepCache& cache,
              StepData& d);
 
-/// Same, exact at s (prepares a cache for s itself): logging and tests.
+/// The state derivative only, for the inner RK4 stages: the same numbers as
+/// forward() without keeping the force terms.
+struct StateDerivative {
+  Vec6 eta_dot, nu_dot;
+  double boom_accel;
+};
+void derivative(const BoatModel& m, const World& w, const BoatState& s, const StepCache& cache,
+                StateDerivative& out);
+
+/// Same as forward(cache), exact at s (prepares a cache for s itself): logging and tests.
 void forward(const BoatModel& m, const World& w, const BoatState& s, StepData& d);
 
 }  // namespace brisa

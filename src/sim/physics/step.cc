@@ -34,6 +34,15 @@ Deriv evaluate(const BoatModel& m, const World& w, const BoatState& s, const Ste
   return k;
 }
 
+// Inner stages: the derivative only.
+Deriv evaluate(const BoatModel& m, const World& w, const BoatState& s, const StepCache& c) {
+  StateDerivative sd;
+  derivative(m, w, s, c, sd);
+  Deriv k{sd.eta_dot, sd.nu_dot, s.boom_rate_radps, sd.boom_accel};
+  pin_boom(s, k);
+  return k;
+}
+
 void advance(const BoatState& base, const Deriv& k, double h, BoatState& out) {
   out.eta = base.eta + h * k.eta_dot;
   out.nu = base.nu + h * k.nu_dot;
@@ -54,12 +63,6 @@ bool state_ok(const BoatState& s, const DivergenceLimits& lim) {
 
 void step(const BoatModel& m, const World& w, const Actuation& a, double dt, BoatState& s,
           StepData& d) {
-  StepData scratch;
-  step(m, w, a, dt, s, d, scratch);
-}
-
-void step(const BoatModel& m, const World& w, const Actuation& a, double dt, BoatState& s,
-          StepData& d, StepData& scratch) {
   if (s.diverged) return;
   if (!state_ok(s)) {  // bad state handed in: flag it, never evaluate it
     s.diverged = true;
@@ -76,12 +79,12 @@ void step(const BoatModel& m, const World& w, const Actuation& a, double dt, Boa
   const Deriv k1 = evaluate(m, w, s, c, d);
   advance(s, k1, 0.5 * dt, x);
   x.time_s = s.time_s + 0.5 * dt;
-  const Deriv k2 = evaluate(m, w, x, c, scratch);
+  const Deriv k2 = evaluate(m, w, x, c);
   advance(s, k2, 0.5 * dt, x);
-  const Deriv k3 = evaluate(m, w, x, c, scratch);
+  const Deriv k3 = evaluate(m, w, x, c);
   advance(s, k3, dt, x);
   x.time_s = s.time_s + dt;
-  const Deriv k4 = evaluate(m, w, x, c, scratch);
+  const Deriv k4 = evaluate(m, w, x, c);
 
   const double h6 = dt / 6.0;
   s.eta += h6 * (k1.eta_dot + 2.0 * k2.eta_dot + 2.0 * k3.eta_dot + k4.eta_dot);

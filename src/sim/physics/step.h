@@ -25,11 +25,6 @@ struct DivergenceLimits {
 void step(const BoatModel& m, const World& w, const Actuation& a, double dt, BoatState& s,
           StepData& d);
 
-/// Same, with caller-owned scratch for the inner RK4 stages (no per-step
-/// initialisation of a second StepData).
-void step(const BoatModel& m, const World& w, const Actuation& a, double dt, BoatState& s,
-          StepData& d, StepData& scratch);
-
 /// True when the state is finite and inside the limits.
 bool state_ok(const BoatState& s, const DivergenceLimits& lim = {});
 
