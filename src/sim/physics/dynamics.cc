@@ -6,6 +6,7 @@
 
 #include "core/rotation.h"
 #include "core/fast_trig.h"
+#include "sim/body_point.h"
 #include "sim/physics/foil.h"
 #include "sim/physics/hull.h"
 #include "sim/physics/hydrostatics.h"
@@ -21,10 +22,6 @@ inline Vec6 wrench(const Vec3& point, const Vec3& force) {
   return t;
 }
 
-inline Vec3 body_point_n(const BoatState& s, const Mat3& R, const Vec3& r) {
-  return s.eta.head<3>() + R * r;
-}
-
 inline Vec3 boom_direction(double boom_rad) {
   const SinCos b = fast_sincos(boom_rad);
   return {-b.cos, b.sin, 0.0};
@@ -33,7 +30,7 @@ inline Vec3 boom_direction(double boom_rad) {
 double sail_ce_height(const BoatModel& m, const BoatState& s, const Mat3& R) {
   const Vec3 ce = m.boom_pivot + m.sail_ce_along * boom_direction(s.boom_rad) +
                   m.sail_ce_above * Vec3(0.0, 0.0, -1.0);
-  return -body_point_n(s, R, ce).z();  // above still water (waves << CE height)
+  return -point_position_n(s, R, ce).z();  // above still water (waves << CE height)
 }
 
 }  // namespace
@@ -52,14 +49,14 @@ void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, 
   if (!c.surface) return;
   for (int i = 0; i < m.n_strips; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    c.p0[k] = body_point_n(s, R, m.strip_pos[k]).head<2>();
+    c.p0[k] = point_position_n(s, R, m.strip_pos[k]).head<2>();
   }
   const auto n = static_cast<std::size_t>(m.n_strips);
   surface_jets(w.waves, std::span<const Vec2>(c.p0.data(), n), s.time_s,
                std::span<SurfaceJet>(c.jet.data(), n));
   // linear (Airy) kinematics: orbital velocity decays with depth below still water
   const auto orbital_at = [&](const Vec3& r_b) {
-    const Vec3 p = body_point_n(s, R, r_b);
+    const Vec3 p = point_position_n(s, R, r_b);
     return orbital_velocity(w.waves, p.x(), p.y(), std::max(0.0, p.z()), s.time_s);
   };
   c.water_rudder_n += orbital_at(m.rudder_cp);

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "core/units.h"
-#include "sim/sensors/body_point.h"
+#include "sim/body_point.h"
 
 namespace brisa {
 

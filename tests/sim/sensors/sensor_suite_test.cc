@@ -9,7 +9,7 @@
 
 #include "core/units.h"
 #include "sensor_fixture.h"
-#include "sim/sensors/body_point.h"
+#include "sim/body_point.h"
 #include "sim/sensors/imu.h"
 #include "sim/sensors/speed_log.h"
 #include "sim/sensors/wind_sensor.h"

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/units.h"
-#include "sim/sensors/body_point.h"
+#include "sim/body_point.h"
 #include "sensor_fixture.h"
 
 namespace brisa {

@@ -1,5 +1,5 @@
-// Kinematics of a point fixed on the hull, shared by the sensors: position
-// and velocity over ground (Fossen 2021, Eq. 2.53 and v_P = v + omega x r).
+// Kinematics of a point fixed on the hull (physics and sensors): position
+// and velocity over ground (Fossen 2021, Ch. 2: p = eta_1 + R r, v_P = v + omega x r).
 #pragma once
 
 #include "core/types.h"
