@@ -391,6 +391,14 @@ Vec3 orbital_velocity(const WaveField& w, double north, double east, double dept
   return velocity_at(c, p, invert(c, p, iterations), !inverts(c, iterations), std::max(depth_m, 0.0));
 }
 
+Vec3 orbital_velocity_linear(const WaveField& w, double north, double east, double depth_m, double t) {
+  Components c;
+  PointPhases p;
+  prepare(&w, t, &c, &p, north, east);
+  if (c.n4 == 0) return Vec3::Zero();
+  return velocity_at(c, p, invert(c, p, 0), !inverts(c, 0), std::max(depth_m, 0.0));
+}
+
 Vec3 orbital_velocity_at(const WaveField& w, double north, double east, double down_m, double t) {
   Components c;
   PointPhases p;

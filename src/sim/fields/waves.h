@@ -94,6 +94,12 @@ void surface_jets(const WaveField& w, std::span<const Vec2> points, double t, st
 /// Negative depths are treated as 0.
 Vec3 orbital_velocity(const WaveField& w, double north, double east, double depth_m, double t);
 
+/// Linear (Airy) kinematics at the fixed point itself, without inverting the
+/// Gerstner displacement (one pass over the components instead of
+/// 1 + inversion_iterations): the phase differs from orbital_velocity() by
+/// O(sum q a k). Used for the underwater foils in the physics step.
+Vec3 orbital_velocity_linear(const WaveField& w, double north, double east, double depth_m, double t);
+
 /// orbital_velocity at the NED point (north, east, down): the depth below the
 /// local surface is down + zeta(north, east) (clamped >= 0). One inversion
 /// serves both, so this is cheaper than elevation() + orbital_velocity().

@@ -54,10 +54,10 @@ void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, 
   const auto n = static_cast<std::size_t>(m.n_strips);
   surface_jets(w.waves, std::span<const Vec2>(c.p0.data(), n), s.time_s,
                std::span<SurfaceJet>(c.jet.data(), n));
-  // linear (Airy) kinematics: orbital velocity decays with depth below still water
+  // linear (Airy) kinematics at the foil: orbital velocity decays with depth below still water
   const auto orbital_at = [&](const Vec3& r_b) {
     const Vec3 p = point_position_n(s, R, r_b);
-    return orbital_velocity(w.waves, p.x(), p.y(), std::max(0.0, p.z()), s.time_s);
+    return orbital_velocity_linear(w.waves, p.x(), p.y(), std::max(0.0, p.z()), s.time_s);
   };
   c.water_rudder_n += orbital_at(m.rudder_cp);
   c.water_keel_n += orbital_at(m.keel_cp);

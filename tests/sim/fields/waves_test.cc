@@ -520,3 +520,37 @@ TEST(WaveOrbital, UnderACrestWaterMovesWithTheWave) {
 
 }  // namespace
 }  // namespace brisa
+
+namespace brisa {
+namespace {
+
+TEST(WaveOrbital, LinearVariantEqualsInvertedOneWithoutSteepness) {
+  WaveSpectrumParams p;
+  p.significant_height_m = 0.5;
+  p.peak_period_s = 4.0;
+  p.steepness = 0.0;  // no horizontal displacement: nothing to invert
+  const WaveField w = make_wave_field(p);
+  const Vec3 a = orbital_velocity(w, 3.0, -2.0, 0.4, 7.5);
+  const Vec3 b = orbital_velocity_linear(w, 3.0, -2.0, 0.4, 7.5);
+  EXPECT_NEAR((a - b).norm(), 0.0, 1e-12);
+  EXPECT_GT(a.norm(), 0.0);
+}
+
+TEST(WaveOrbital, LinearVariantStaysCloseWithSteepness) {
+  WaveSpectrumParams p;
+  p.significant_height_m = 0.3;
+  p.peak_period_s = 3.0;
+  p.steepness = 0.5;
+  const WaveField w = make_wave_field(p);
+  double worst = 0.0, scale = 0.0;
+  for (int i = 0; i < 200; ++i) {
+    const double t = 0.37 * i;
+    const Vec3 a = orbital_velocity(w, 1.0, 2.0, 0.4, t);
+    worst = std::max(worst, (a - orbital_velocity_linear(w, 1.0, 2.0, 0.4, t)).norm());
+    scale = std::max(scale, a.norm());
+  }
+  EXPECT_LT(worst, 0.5 * scale);  // same wave, phase shifted by O(Q a k)
+}
+
+}  // namespace
+}  // namespace brisa
