@@ -22,7 +22,10 @@ void apply_actuators(const BoatModel& m, const Actuation& a, double dt, BoatStat
   s.rudder_rad = rudder_servo(m, s.rudder_rad, a.rudder_rad, dt);
   s.sheet_limit_rad = sheet_winch(m, s.sheet_limit_rad, a.sheet_rad, dt);
   s.propeller_level = propeller_level(m, a.propeller);
-  // the sheet holds the boom: inelastic stop at +-limit
+  hold_boom_in_sheet(s);
+}
+
+void hold_boom_in_sheet(BoatState& s) {
   const double lim = s.sheet_limit_rad;
   if (s.boom_rad > lim) {
     s.boom_rad = lim;

@@ -30,4 +30,8 @@ int propeller_level(const BoatModel& m, int command);
 /// the (possibly shortened) sheet limit.
 void apply_actuators(const BoatModel& m, const Actuation& a, double dt, BoatState& s);
 
+/// The sheet as an inelastic stop: clamps the boom to +-sheet limit and
+/// removes any rate that would carry it further out.
+void hold_boom_in_sheet(BoatState& s);
+
 }  // namespace brisa

@@ -27,9 +27,14 @@ inline Vec3 boom_direction(double boom_rad) {
   return {-b.cos, b.sin, 0.0};
 }
 
+// Sail centre of effort: along the boom from the gooseneck, above the boom
+// (up = -z_b); it rotates with the boom and heels with the boat.
+inline Vec3 sail_ce(const BoatModel& m, const Vec3& boom_dir) {
+  return m.boom_pivot + m.sail_ce_along * boom_dir - m.sail_ce_above * Vec3::UnitZ();
+}
+
 double sail_ce_height(const BoatModel& m, const BoatState& s, const Mat3& R) {
-  const Vec3 ce = m.boom_pivot + m.sail_ce_along * boom_direction(s.boom_rad) +
-                  m.sail_ce_above * Vec3(0.0, 0.0, -1.0);
+  const Vec3 ce = sail_ce(m, boom_direction(s.boom_rad));
   return -point_position_n(s, R, ce).z();  // above still water (waves << CE height)
 }
 
@@ -138,9 +143,8 @@ inline __attribute__((always_inline)) void evaluate_forces(const BoatModel& m, c
   d.tau.current_inertia = m.m_a.leftCols<3>() * vc_dot;
 
   // sail: chord along the boom, span along the mast; wind at the CE height
-  const SinCos b = fast_sincos(s.boom_rad);
-  const Vec3 boom_dir(-b.cos, b.sin, 0.0);
-  d.sail.point = m.boom_pivot + m.sail_ce_along * boom_dir - m.sail_ce_above * Vec3::UnitZ();
+  const Vec3 boom_dir = boom_direction(s.boom_rad);
+  d.sail.point = sail_ce(m, boom_dir);
   {
     // height above still water, held at the profile floor (as WindField::shear_factor)
     const double height = std::max(-(s.eta[2] + R.row(2).dot(d.sail.point)), WindField::kMinHeight);

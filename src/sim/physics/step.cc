@@ -94,15 +94,7 @@ void step(const BoatModel& m, const World& w, const Actuation& a, double dt, Boa
   s.time_s = start.time_s + dt;
   s.eta[5] = wrap_pi(s.eta[5]);
 
-  // inelastic stop at the sheet limit
-  const double lim = s.sheet_limit_rad;
-  if (s.boom_rad > lim) {
-    s.boom_rad = lim;
-    if (s.boom_rate_radps > 0.0) s.boom_rate_radps = 0.0;
-  } else if (s.boom_rad < -lim) {
-    s.boom_rad = -lim;
-    if (s.boom_rate_radps < 0.0) s.boom_rate_radps = 0.0;
-  }
+  hold_boom_in_sheet(s);  // inelastic stop at the sheet limit
 
   if (!state_ok(s)) {
     const Rng rng = s.rng;
