@@ -16,41 +16,6 @@ namespace brisa {
 
 namespace {
 
-using Words = std::initializer_list<std::string_view>;
-
-std::string join(Words words, std::string_view sep) {
-  std::string s;
-  for (const auto w : words) {
-    if (!s.empty()) s.append(sep);
-    s.append(w);
-  }
-  return s;
-}
-
-// Index of the word at `key` in `words`; `fallback` when absent, -1 when invalid.
-int read_choice(YamlMap& m, std::string_view key, Words words, int fallback) {
-  if (!m.has(key)) return fallback;
-  std::string word;
-  if (!m(key, word)) return -1;
-  int i = 0;
-  for (const auto w : words) {
-    if (w == word) return i;
-    ++i;
-  }
-  m.error(key, "must be one of " + join(words, ", "));
-  return -1;
-}
-
-std::string word_at(Words words, int i) { return std::string(*(words.begin() + i)); }
-
-// Degrees at `key` converted to radians; false when absent or invalid.
-bool read_deg(YamlMap& m, std::string_view key, double& rad, Rule rule = Rule::any()) {
-  double deg = 0.0;
-  if (!m(key, deg, rule)) return false;
-  rad = deg2rad(deg);
-  return true;
-}
-
 // speed_mps | speed_kn, in m/s. `required`: exactly one; else at most one.
 std::optional<double> read_speed(YamlMap& m, bool required) {
   const bool mps = m.has("speed_mps"), kn = m.has("speed_kn");

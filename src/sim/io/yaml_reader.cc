@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "core/units.h"
 #include "sim/io/number_text.h"
 
 namespace brisa {
@@ -180,6 +181,37 @@ bool read_value(YamlDiagnostics& d, const YAML::Node& n, const std::string& path
     d.add(line, path, written(n), "must be true or false");
     return false;
   }
+  return true;
+}
+
+std::string join_words(Words words, std::string_view sep) {
+  std::string s;
+  for (const auto w : words) {
+    if (!s.empty()) s.append(sep);
+    s.append(w);
+  }
+  return s;
+}
+
+std::string word_at(Words words, int i) { return std::string(*(words.begin() + i)); }
+
+int read_choice(YamlMap& m, std::string_view key, Words words, int fallback) {
+  if (!m.has(key)) return fallback;
+  std::string word;
+  if (!m(key, word)) return -1;
+  int i = 0;
+  for (const auto w : words) {
+    if (w == word) return i;
+    ++i;
+  }
+  m.error(key, "must be one of " + join_words(words, ", "));
+  return -1;
+}
+
+bool read_deg(YamlMap& m, std::string_view key, double& rad, Rule rule) {
+  double deg = 0.0;
+  if (!m(key, deg, rule)) return false;
+  rad = deg2rad(deg);
   return true;
 }
 

@@ -12,6 +12,7 @@
 #include <array>
 #include <cstddef>
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <string>
 #include <string_view>
@@ -162,6 +163,16 @@ class YamlMap {
   std::vector<std::string> known_;
   std::vector<std::string> missing_;
 };
+
+/// A list of words, for keys that take one of several values.
+using Words = std::initializer_list<std::string_view>;
+std::string join_words(Words words, std::string_view sep);
+std::string word_at(Words words, int i);
+/// Index of the word at `key` in `words`; `fallback` when absent, -1 when
+/// invalid (then a diagnostic "must be one of ..." was added).
+int read_choice(YamlMap& m, std::string_view key, Words words, int fallback);
+/// Degrees at `key` converted to radians; false when absent or invalid.
+bool read_deg(YamlMap& m, std::string_view key, double& rad, Rule rule = Rule::any());
 
 /// Closest candidate within edit distance 2 (for "did you mean"); "" if none.
 std::string closest_key(std::string_view key, const std::vector<std::string>& candidates);

@@ -1,0 +1,217 @@
+// Task files: file units (degrees) converted to the SI fields of TaskSpec.
+#include "rl/io/task_yaml.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "core/units.h"
+#include "rl/observation.h"
+#include "sim/io/boat_yaml.h"
+#include "sim/io/yaml_reader.h"
+
+namespace brisa::rl {
+
+namespace {
+
+const Words kActionWords = {"sheet", "rudder", "propeller"};
+const Words kObsWords = {"distance", "trajectory_angle", "trajectory_angle_yara", "surge", "aws", "awa",
+                         "awa_yara", "sheet", "boom", "rudder", "propeller", "roll"};
+
+bool is_angle(ObsKind k) {
+  return k == ObsKind::trajectory_angle || k == ObsKind::trajectory_angle_yara || k == ObsKind::awa ||
+         k == ObsKind::awa_yara || k == ObsKind::sheet || k == ObsKind::boom || k == ObsKind::rudder ||
+         k == ObsKind::roll;
+}
+
+// Index of `word` in `words`, or -1.
+int word_index(Words words, const std::string& word) {
+  int i = 0;
+  for (const auto w : words) {
+    if (w == word) return i;
+    ++i;
+  }
+  return -1;
+}
+
+// A sampler: a number, {uniform: [lo, hi]} or {choice: [v, ...]}; `scale`
+// converts file units (degrees) to SI.
+void read_sampler(YamlMap& m, std::string_view key, Sampler& s, double scale, Rule rule) {
+  if (!m.has(key)) return;
+  const YAML::Node* n = m.take(key);
+  if (n->IsScalar()) {
+    double v = 0.0;
+    if (read_value(m.diagnostics(), *n, m.path(key), m.line(key), v, rule)) {
+      s = Sampler{};
+      s.value = v * scale;
+    }
+    return;
+  }
+  YamlMap c(m.diagnostics(), *n, m.path(key), m.line(key), false);
+  std::vector<double> uniform, choice;
+  const bool u = c("uniform", uniform, rule), ch = c("choice", choice, rule);
+  c.finish();
+  if (u == ch) return c.problem("give a number, {uniform: [lo, hi]} or {choice: [values]}");
+  Sampler out;
+  if (u) {
+    if (uniform.size() != 2 || !(uniform[0] <= uniform[1]))
+      return c.error("uniform", "must be [lo, hi] with lo <= hi");
+    out.kind = Sampler::Kind::uniform;
+    out.lo = uniform[0] * scale;
+    out.hi = uniform[1] * scale;
+  } else {
+    if (choice.empty()) return c.error("choice", "must list at least one value");
+    out.kind = Sampler::Kind::choice;
+    for (double v : choice) out.values.push_back(v * scale);
+  }
+  s = out;
+}
+
+void read_actions(YamlMap& m, TaskSpec& t) {
+  const YAML::Node* n = m.take("actions");
+  if (!n) return;
+  if (!n->IsSequence() || n->size() == 0)
+    return m.error("actions", "must be a list of " + join_words(kActionWords, ", "));
+  t.actions.clear();
+  std::size_t i = 0;
+  for (const auto& item : *n) {
+    const std::string path = m.path("actions") + "[" + std::to_string(i++) + "]";
+    std::string w;
+    if (!read_value(m.diagnostics(), item, path, node_line(item, m.line("actions")), w)) continue;
+    const int k = word_index(kActionWords, w);
+    const auto kind = static_cast<ActionKind>(k);
+    if (k < 0)
+      m.diagnostics().add(node_line(item, m.line("actions")), path, w,
+                          "must be one of " + join_words(kActionWords, ", "));
+    else if (std::find(t.actions.begin(), t.actions.end(), kind) != t.actions.end())
+      m.diagnostics().add(node_line(item, m.line("actions")), path, w, "listed twice");
+    else
+      t.actions.push_back(kind);
+  }
+}
+
+void read_observation(YamlMap& m, std::vector<ObsTerm>& out) {
+  ObsTerm t;
+  const int k = read_choice(m, "name", kObsWords, -2);
+  if (k == -2) m.problem("missing key 'name'");
+  if (k < 0) return m.skip_rest();
+  t.kind = static_cast<ObsKind>(k);
+  double lo = 0.0, hi = 0.0;
+  default_range(t.kind, 1.0, lo, hi);
+  const double scale = is_angle(t.kind) ? deg2rad(1.0) : 1.0;
+  double v = 0.0;
+  t.low = m("low", v) ? v * scale : lo;
+  if (m("high", v))
+    t.high = v * scale;
+  else if (t.kind != ObsKind::distance)
+    t.high = hi;
+  if (t.high && !(*t.high > t.low)) m.error("high", "must be > low");
+  out.push_back(t);
+}
+
+void read_reset(YamlMap& m, TaskSpec& t) {
+  read_sampler(m, "wind_speed_mps", t.wind_speed_mps, 1.0, Rule::nonnegative());
+  read_sampler(m, "wind_from_deg", t.wind_from_rad, deg2rad(1.0), Rule::any());
+  read_sampler(m, "heading_deg", t.heading_rad, deg2rad(1.0), Rule::any());
+  m("waypoint_distance_m", t.waypoint_distance_m, Rule::positive());
+  read_deg(m, "waypoint_bearing_deg", t.waypoint_bearing_rad);
+  m("wind_shear_exponent", t.wind_shear_exponent, Rule::range(0.0, 0.5));
+}
+
+void read_reward(YamlMap& m, RewardParams& r) {
+  m("success_radius_m", r.success_radius_m, Rule::positive());
+  m("dmax_factor", r.dmax_factor, Rule::range(1.0, 10.0));
+  m("dmax_margin_m", r.dmax_margin_m, Rule::nonnegative());
+  m("progress_propeller_cut", r.progress_propeller_cut, Rule::range(0.0, 1.0));
+  m("regress_gain", r.regress_gain, Rule::nonnegative());
+  m("regress_propeller_penalty", r.regress_propeller_penalty, Rule::nonnegative());
+}
+
+void read_task(YamlMap& m, TaskSpec& t) {
+  int version = 1;
+  if (m("version", version) && version != 1) m.error("version", "must be 1 (the only format version)");
+  m("id", t.id);
+  m("description", t.description);
+  if (m("boat", t.boat) && t.boat.empty()) m.error("boat", "must not be empty");
+  m("control_period_s", t.control_period_s, Rule::range(0.01, 60.0));
+  m("physics_dt_s", t.physics_dt_s, Rule::range(1e-4, 0.1));
+  m("max_episode_steps", t.max_episode_steps, Rule::range(1, 100000000));
+  read_actions(m, t);
+  const int mapping = read_choice(m, "propeller_mapping", {"round", "truncate"}, -2);
+  if (mapping >= 0) t.propeller_mapping = mapping == 0 ? PropellerMapping::round : PropellerMapping::truncate;
+  if (m.has("observations")) {
+    std::vector<ObsTerm> obs;
+    m.list("observations", [&](YamlMap& item, std::size_t) { read_observation(item, obs); });
+    t.observations = obs;
+  }
+  m.map("reset", [&](YamlMap& x) { read_reset(x, t); });
+  m.map("reward", [&](YamlMap& x) { read_reward(x, t.reward); });
+}
+
+// Whole-task rules, checked after the file (and any overrides) are read.
+void check_task(YamlDiagnostics& d, TaskSpec& t, const std::string& file) {
+  if (t.id.empty()) d.add(d.line_of("id"), "id", "", "missing: every task needs an id");
+  if (t.actions.empty()) d.add(d.line_of("actions"), "actions", "", "missing: list at least one action");
+  if (t.observations.empty())
+    d.add(d.line_of("observations"), "observations", "", "missing: list at least one observation");
+  const double n = t.control_period_s / t.physics_dt_s;
+  if (std::abs(n - std::round(n)) > 1e-6)
+    d.add(d.line_of("control_period_s"), "control_period_s", std::to_string(t.control_period_s),
+          "must be a whole multiple of physics_dt_s (" + std::to_string(t.physics_dt_s) + ")");
+  const std::string dir = std::filesystem::path(file).parent_path().string();
+  t.boat_file = resolve_boat_path(t.boat, dir);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(t.boat_file, ec))
+    d.add(d.line_of("boat"), "boat", t.boat, "file not found: " + t.boat_file);
+}
+
+TaskSpec parse_into(TaskSpec t, const std::string& text, const std::string& file, const std::string& base_file) {
+  YamlDiagnostics d(file);
+  YAML::Node root;
+  if (parse_yaml(text, d, root) && check_root_map(root, d)) {
+    try {
+      YamlMap m(d, root, "", 1, /*required=*/false);
+      read_task(m, t);
+      m.finish();
+    } catch (const YAML::Exception& e) {
+      d.add(0, "", "", std::string("invalid YAML: ") + e.what());
+    }
+  }
+  if (d.empty()) check_task(d, t, base_file);
+  d.throw_if_any();
+  return t;
+}
+
+}  // namespace
+
+TaskSpec parse_task(const std::string& yaml_text, const std::string& file_name) {
+  TaskSpec t;
+  t.file = file_name;
+  return parse_into(t, yaml_text, file_name, file_name);
+}
+
+TaskSpec load_task(const std::string& path) {
+  YamlDiagnostics d(path);
+  std::string text;
+  if (!read_text_file(path, text, d)) d.throw_if_any();
+  return parse_task(text, path);
+}
+
+TaskSpec apply_task_overrides(const TaskSpec& spec, const std::string& yaml_text, const std::string& source) {
+  return parse_into(spec, yaml_text, source, spec.file);
+}
+
+std::string task_path(const std::string& id) {
+  return (std::filesystem::path(brisa_data_dir()) / "tasks" / (id + ".yaml")).string();
+}
+
+std::vector<std::string> task_ids() {
+  std::vector<std::string> ids;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(brisa_data_dir()) / "tasks", ec))
+    if (e.path().extension() == ".yaml") ids.push_back(e.path().stem().string());
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+}  // namespace brisa::rl

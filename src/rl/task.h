@@ -1,0 +1,86 @@
+// A task file (data/tasks/<id>.yaml, docs/tasks.md) after parsing: one
+// waypoint task over the boat, SI units and radians. Parsed in
+// rl/io/task_yaml.cc; consumed by WaypointEnv.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace brisa::rl {
+
+/// A value drawn at every reset: constant, uniform in [lo, hi), or one of a list.
+struct Sampler {
+  enum class Kind { constant, uniform, choice } kind = Kind::constant;
+  double value = 0.0;          ///< constant
+  double lo = 0.0, hi = 0.0;   ///< uniform
+  std::vector<double> values;  ///< choice
+};
+
+/// What each action component commands (all mapped from [-1, 1]).
+enum class ActionKind {
+  sheet,      ///< sheet (boom limit) = (a + 1) / 2 * max boom angle
+  rudder,     ///< rudder = a * max rudder angle, + = turns to starboard
+  propeller,  ///< level = round(a * max) or trunc(a * max)
+};
+
+enum class PropellerMapping { round, truncate };
+
+/// What each observation component reads (true values, docs/tasks.md).
+enum class ObsKind {
+  distance,               ///< horizontal distance to the waypoint [m]
+  trajectory_angle,       ///< waypoint bearing - heading, + = waypoint to starboard [rad]
+  trajectory_angle_yara,  ///< the same, Yara's sign: + = waypoint to port [rad]
+  surge,                  ///< surge through the water [m/s]
+  aws,                    ///< apparent wind speed at the wind sensor [m/s]
+  awa,                    ///< apparent wind angle, 0 = head to wind, + = from starboard [rad]
+  awa_yara,               ///< Yara's AWA: 0 = running, +-pi = head wind, + = from starboard [rad]
+  sheet,                  ///< sheet limit (Yara's "boom angle") [rad]
+  boom,                   ///< boom angle, + = to starboard [rad]
+  rudder,                 ///< rudder angle [rad]
+  propeller,              ///< propeller level [1]
+  roll,                   ///< roll, + = starboard down [rad]
+};
+
+/// One observation: raw value x scaled to clip(2 (x - low) / (high - low) - 1, -1, 1).
+/// For `distance`, high absent = the episode's D_max.
+struct ObsTerm {
+  ObsKind kind = ObsKind::distance;
+  double low = 0.0;
+  std::optional<double> high;
+};
+
+/// Reward of paper Algorithm 2, with the constants that the original code varied.
+struct RewardParams {
+  double success_radius_m = 5.0;   ///< D < this: +1, terminated (success)
+  double dmax_factor = 1.25;       ///< D_max = dmax_factor * D_0 + dmax_margin_m
+  double dmax_margin_m = 0.0;
+  double progress_propeller_cut = 0.9;  ///< dD > 0: dD / D_max * (1 - cut * |P| / P_max)
+  double regress_gain = 1.0;             ///< dD <= 0: gain * dD / D_max - penalty * |P|
+  double regress_propeller_penalty = 0.01;
+  double propeller_max_level = 5.0;
+};
+
+struct TaskSpec {
+  std::string id;
+  std::string file;          ///< the task file it came from
+  std::string description;
+  std::string boat = "eboat";
+  std::string boat_file;     ///< resolved path
+  double control_period_s = 2.0;  ///< one env step
+  double physics_dt_s = 0.01;
+  int max_episode_steps = 300;    ///< truncated on this step
+  std::vector<ActionKind> actions;
+  PropellerMapping propeller_mapping = PropellerMapping::round;
+  std::vector<ObsTerm> observations;
+  // Reset
+  Sampler wind_speed_mps;
+  Sampler wind_from_rad;      ///< compass, where the wind comes FROM
+  Sampler heading_rad;        ///< boat heading, compass
+  double waypoint_distance_m = 100.0;
+  double waypoint_bearing_rad = 0.0;  ///< from the start position, compass
+  double wind_shear_exponent = 0.11;
+  RewardParams reward;
+};
+
+}  // namespace brisa::rl

@@ -1,0 +1,135 @@
+#include "rl/waypoint_env.h"
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include "core/units.h"
+#include "rl/action.h"
+#include "rl/observation.h"
+#include "rl/reward.h"
+
+namespace brisa::rl {
+
+namespace {
+
+// derive_seed() stream of the boat's sensor-noise RNG within an episode.
+constexpr std::uint64_t kBoatNoiseStream = 7;
+
+}  // namespace
+
+WaypointEnv::WaypointEnv(std::shared_ptr<const TaskSpec> task, std::shared_ptr<const BoatModel> model)
+    : task_(std::move(task)),
+      model_(std::move(model)),
+      obs_space_(task_->observations.size(), -1.0f, 1.0f),
+      act_space_(task_->actions.size(), -1.0f, 1.0f),
+      sim_(*model_, World{}, task_->physics_dt_s) {
+  if (!(task_->physics_dt_s > 0.0) || !(task_->control_period_s > 0.0))
+    throw std::invalid_argument("task " + task_->id + ": physics_dt_s and control_period_s must be > 0");
+  substeps_ = static_cast<int>(std::lround(task_->control_period_s / task_->physics_dt_s));
+  if (substeps_ < 1 || std::abs(substeps_ * task_->physics_dt_s - task_->control_period_s) > 1e-9)
+    throw std::invalid_argument("task " + task_->id + ": control_period_s must be a multiple of physics_dt_s");
+  rest_state_ = initial_state(*model_, StartPose{}, 0);
+  World& w = sim_.mutable_world();
+  w.wind.shear_exponent = task_->wind_shear_exponent;
+}
+
+double WaypointEnv::draw(const Sampler& s) {
+  switch (s.kind) {
+    case Sampler::Kind::constant: return s.value;
+    case Sampler::Kind::uniform: return rng_.uniform(s.lo, s.hi);
+    case Sampler::Kind::choice: return s.values[rng_.next_u64() % s.values.size()];
+  }
+  return s.value;
+}
+
+void WaypointEnv::reset(std::optional<std::uint64_t> seed, const ResetOptions& o, float* obs,
+                        EnvInfo& info) {
+  if (seed) {
+    rng_.reseed(*seed);
+    seeded_ = true;
+  } else if (!seeded_) {
+    std::random_device entropy;
+    rng_.reseed((static_cast<std::uint64_t>(entropy()) << 32) ^ entropy());
+    seeded_ = true;
+  }
+  // Draws in a fixed order, each one made even when overridden, so that an
+  // option never shifts the later draws of the stream.
+  const TaskSpec& t = *task_;
+  const double speed = draw(t.wind_speed_mps);
+  const double from = draw(t.wind_from_rad);
+  const double heading = draw(t.heading_rad);
+  const std::uint64_t noise_seed = derive_seed(rng_.next_u64(), kBoatNoiseStream);
+  conditions_ = EnvInfo{};
+  conditions_.wind_speed_mps = o.wind_speed_mps.value_or(speed);
+  conditions_.wind_from_rad = wrap_pi(o.wind_from_rad.value_or(from));
+  conditions_.heading0_rad = wrap_pi(o.heading_rad.value_or(heading));
+
+  sim_.mutable_world().wind.set_from(conditions_.wind_speed_mps, conditions_.wind_from_rad);
+  BoatState s = rest_state_;
+  s.eta[5] = conditions_.heading0_rad;
+  s.rng.reseed(noise_seed);
+  sim_.reset(s);
+  command_ = Actuation{};
+
+  const double d0 = o.waypoint_distance_m.value_or(t.waypoint_distance_m);
+  const double bearing = o.waypoint_bearing_rad.value_or(t.waypoint_bearing_rad);
+  if (!(d0 > 0.0) || !std::isfinite(bearing))
+    throw std::invalid_argument("reset options: waypoint_distance_m must be > 0 and the bearing finite");
+  waypoint_ = Vec2(d0 * std::cos(bearing), d0 * std::sin(bearing));
+  d_max_ = max_distance(t.reward, d0);
+  steps_ = 0;
+  episode_return_ = 0.0;
+  running_ = true;
+
+  observe(obs);
+  info = conditions_;
+  info.distance_m = d_prev_;
+}
+
+void WaypointEnv::observe(float* obs) {
+  const NavValues nav = nav_values(*model_, sim_.world(), sim_.state(), waypoint_);
+  write_observation(task_->observations, nav, sim_.state(), d_max_, obs);
+  d_prev_ = nav.distance_m;
+}
+
+void WaypointEnv::step(const float* action, float* obs, StepResult& out) {
+  if (!running_) throw std::logic_error("step() without a running episode: call reset() first");
+  const TaskSpec& t = *task_;
+  for (std::size_t i = 0; i < t.actions.size(); ++i)
+    if (!std::isfinite(action[i]))
+      throw std::invalid_argument("action[" + std::to_string(i) + "] = " + std::to_string(action[i]) +
+                                  ": must be finite, in [-1, 1]");
+  command_ = map_action(t.actions, t.propeller_mapping, *model_, action, command_);
+  for (int k = 0; k < substeps_ && !sim_.state().diverged; ++k) sim_.step(command_);
+
+  const double d_prev = d_prev_;
+  const BoatState& s = sim_.state();
+  out = StepResult{};
+  out.info = conditions_;
+  ++steps_;
+  if (s.diverged) {
+    out.reward = -1.0;
+    out.terminated = true;
+    out.info.physics_diverged = true;
+    for (std::size_t i = 0; i < obs_space_.dim(); ++i) obs[i] = 0.0f;
+    out.info.distance_m = d_prev;
+  } else {
+    observe(obs);
+    const RewardOutcome r =
+        waypoint_reward(t.reward, d_prev, d_prev_, d_max_, static_cast<double>(s.propeller_level));
+    out.reward = r.reward;
+    out.terminated = r.success || r.too_far;
+    out.info.is_success = r.success;
+    out.info.distance_m = d_prev_;
+  }
+  out.truncated = !out.terminated && steps_ >= t.max_episode_steps;
+  episode_return_ += out.reward;
+  out.info.episode_end = out.terminated || out.truncated;
+  out.info.episode_return = episode_return_;
+  out.info.episode_length = steps_;
+  if (out.info.episode_end) running_ = false;
+}
+
+}  // namespace brisa::rl

@@ -1,0 +1,93 @@
+// WaypointEnv: the one waypoint-task implementation behind every task file
+// (ARCHITECTURE.md §7, docs/tasks.md), with the Gymnasium API shapes:
+// reset(seed, options) -> (obs, info), step(action) -> (obs, reward,
+// terminated, truncated, info). Buffers are float32 and owned by the caller,
+// so that VectorEnv can step many envs into contiguous memory.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "core/rng.h"
+#include "core/types.h"
+#include "rl/box.h"
+#include "rl/task.h"
+#include "sim/model/boat_model.h"
+#include "sim/simulator.h"
+
+namespace brisa::rl {
+
+struct EnvInfo {
+  bool is_success = false;        ///< the waypoint was reached on this step
+  bool collided = false;          ///< hit an obstacle (tasks with obstacles; world issue)
+  bool physics_diverged = false;  ///< the state went non-finite or out of bounds
+  double distance_m = 0.0;        ///< to the waypoint, after the step
+  bool episode_end = false;       ///< terminated or truncated on this step
+  double episode_return = 0.0;    ///< sum of rewards so far (whole episode at its end)
+  int episode_length = 0;         ///< steps so far
+  // Conditions of the episode, drawn at reset
+  double wind_speed_mps = 0.0;
+  double wind_from_rad = 0.0;
+  double heading0_rad = 0.0;
+};
+
+struct StepResult {
+  double reward = 0.0;
+  bool terminated = false;
+  bool truncated = false;
+  EnvInfo info;
+};
+
+/// Reset conditions that override the task's draws (Gymnasium `options`).
+struct ResetOptions {
+  std::optional<double> wind_speed_mps, wind_from_rad, heading_rad;
+  std::optional<double> waypoint_distance_m, waypoint_bearing_rad;
+};
+
+class WaypointEnv {
+ public:
+  WaypointEnv(std::shared_ptr<const TaskSpec> task, std::shared_ptr<const BoatModel> model);
+
+  const Box& observation_space() const { return obs_space_; }
+  const Box& action_space() const { return act_space_; }
+  const TaskSpec& task() const { return *task_; }
+
+  /// Starts an episode. With a seed the env's RNG is reseeded; without one
+  /// it continues (the first reset of an unseeded env seeds from entropy).
+  void reset(std::optional<std::uint64_t> seed, const ResetOptions& options, float* obs, EnvInfo& info);
+  /// One control period. Throws std::invalid_argument for a non-finite
+  /// action and std::logic_error when no episode is running.
+  void step(const float* action, float* obs, StepResult& out);
+
+  /// True between reset() and the step that ends the episode.
+  bool running() const { return running_; }
+  int steps() const { return steps_; }
+  double max_distance_m() const { return d_max_; }
+  Vec2 waypoint_ne() const { return waypoint_; }
+  const Simulator& simulator() const { return sim_; }
+  /// Physics steps per env step.
+  int substeps() const { return substeps_; }
+
+ private:
+  double draw(const Sampler& s);
+  void observe(float* obs);
+
+  std::shared_ptr<const TaskSpec> task_;
+  std::shared_ptr<const BoatModel> model_;
+  Box obs_space_, act_space_;
+  Simulator sim_;
+  BoatState rest_state_;  ///< hydrostatic equilibrium at the origin, heading 0
+  Rng rng_;
+  bool seeded_ = false;
+  bool running_ = false;
+  int substeps_ = 1;
+  int steps_ = 0;
+  double episode_return_ = 0.0;
+  Vec2 waypoint_ = Vec2::Zero();
+  double d_prev_ = 0.0, d_max_ = 0.0;
+  Actuation command_;
+  EnvInfo conditions_;
+};
+
+}  // namespace brisa::rl

@@ -1,0 +1,229 @@
+// The waypoint task through the Env API (docs/tasks.md): shapes, bounds,
+// seeding, reward, terminations and truncation, bad actions, solvability.
+#include "rl/waypoint_env.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <vector>
+
+#include "core/units.h"
+#include "rl/registry.h"
+#include "rl/reward.h"
+#include "support/oracle.h"
+
+namespace brisa::rl {
+namespace {
+
+struct Episode {
+  std::vector<float> obs;  // every observation, reset first
+  std::vector<double> rewards;
+  StepResult last;
+};
+
+// Runs one episode with actions from `policy(obs, action)`.
+template <class Policy>
+Episode run_episode(WaypointEnv& env, std::optional<std::uint64_t> seed, Policy policy,
+                    const ResetOptions& o = {}) {
+  Episode ep;
+  std::vector<float> obs(env.observation_space().dim()), act(env.action_space().dim());
+  EnvInfo info;
+  env.reset(seed, o, obs.data(), info);
+  ep.obs = obs;
+  do {
+    policy(obs.data(), act.data());
+    env.step(act.data(), obs.data(), ep.last);
+    ep.obs.insert(ep.obs.end(), obs.begin(), obs.end());
+    ep.rewards.push_back(ep.last.reward);
+  } while (!ep.last.terminated && !ep.last.truncated);
+  return ep;
+}
+
+auto random_policy(std::uint64_t seed) {
+  return [rng = Rng(seed)](const float*, float* a) mutable {
+    for (int i = 0; i < 3; ++i) a[i] = static_cast<float>(rng.uniform(-1.0, 1.0));
+  };
+}
+
+TEST(WaypointEnv, SpacesHaveTheTaskShapes) {
+  const auto e63 = make_env("Eboat63-v0");
+  EXPECT_EQ(e63->observation_space().dim(), 5u);
+  EXPECT_EQ(e63->action_space().dim(), 3u);
+  EXPECT_EQ(e63->action_space().low[0], -1.0f);
+  EXPECT_EQ(e63->observation_space().high[4], 1.0f);
+  const auto e62 = make_env("Eboat62-v0");
+  EXPECT_EQ(e62->observation_space().dim(), 5u);
+  EXPECT_EQ(e62->action_space().dim(), 2u);
+  EXPECT_EQ(e63->substeps(), 200);  // 2 s of 0.01 s physics steps
+}
+
+TEST(WaypointEnv, ObservationsStayInBoundsOverTenThousandRandomSteps) {
+  auto env = make_env("Eboat63-v0");
+  auto policy = random_policy(3);
+  int steps = 0, episodes = 0, rows = 0, saturated = 0;
+  for (std::uint64_t seed = 0; steps < 10000; ++seed, ++episodes) {
+    const Episode ep = run_episode(*env, seed, policy);
+    for (std::size_t i = 0; i < ep.obs.size(); i += 5, ++rows) {
+      ASSERT_TRUE(env->observation_space().contains(&ep.obs[i])) << "seed " << seed << " row " << i / 5;
+      // the declared ranges cover what the boat does: surge and AWS are (almost) never clipped
+      saturated += std::abs(ep.obs[i + 2]) == 1.0f || std::abs(ep.obs[i + 3]) == 1.0f;
+    }
+    steps += static_cast<int>(ep.rewards.size());
+  }
+  EXPECT_GT(episodes, 10);
+  EXPECT_LT(saturated, rows / 100);
+}
+
+TEST(WaypointEnv, SameSeedSameEpisodeDifferentSeedsDiffer) {
+  auto a = make_env("Eboat63-v0"), b = make_env("Eboat63-v0");
+  const Episode x = run_episode(*a, 42, random_policy(1));
+  const Episode y = run_episode(*b, 42, random_policy(1));
+  ASSERT_EQ(x.obs.size(), y.obs.size());
+  EXPECT_EQ(std::memcmp(x.obs.data(), y.obs.data(), x.obs.size() * sizeof(float)), 0);
+  EXPECT_EQ(x.rewards, y.rewards);
+  const Episode z = run_episode(*b, 43, random_policy(1));
+  EXPECT_NE(x.obs[3], z.obs[3]);  // the first observation already differs (wind drawn)
+}
+
+TEST(WaypointEnv, ResetWithoutSeedContinuesTheStream) {
+  auto a = make_env("Eboat63-v0"), b = make_env("Eboat63-v0");
+  std::vector<float> o1(5), o2(5), o3(5);
+  EnvInfo i1, i2, i3;
+  a->reset(7, {}, o1.data(), i1);
+  a->reset(std::nullopt, {}, o2.data(), i2);
+  b->reset(7, {}, o3.data(), i3);
+  EXPECT_NE(i1.wind_speed_mps, i2.wind_speed_mps);
+  EXPECT_EQ(i1.wind_speed_mps, i3.wind_speed_mps);
+}
+
+TEST(WaypointEnv, ResetDrawsWithinThePaperRanges) {
+  auto env = make_env("Eboat63-v0");
+  std::vector<float> obs(5);
+  EnvInfo info;
+  double lo = 1e9, hi = -1e9;
+  for (std::uint64_t seed = 0; seed < 300; ++seed) {
+    env->reset(seed, {}, obs.data(), info);
+    EXPECT_GE(info.wind_speed_mps, 2.0);
+    EXPECT_LT(info.wind_speed_mps, 6.0);
+    EXPECT_GT(info.wind_from_rad, -kPi - 1e-12);
+    EXPECT_LE(info.wind_from_rad, kPi);
+    EXPECT_DOUBLE_EQ(info.distance_m, 100.0);
+    lo = std::min(lo, info.heading0_rad), hi = std::max(hi, info.heading0_rad);
+  }
+  EXPECT_LT(lo, -kPi + 0.2);  // headings spread over the circle
+  EXPECT_GT(hi, kPi - 0.2);
+}
+
+TEST(WaypointEnv, RewardIsAlgorithmTwoOfTheStepDistances) {
+  auto env = make_env("Eboat63-v0");
+  std::vector<float> obs(5), act(3);
+  EnvInfo info;
+  env->reset(5, {}, obs.data(), info);
+  double d_prev = info.distance_m;
+  Rng rng(2);
+  StepResult r;
+  for (int k = 0; k < 40; ++k) {
+    for (auto& a : act) a = static_cast<float>(rng.uniform(-1.0, 1.0));
+    env->step(act.data(), obs.data(), r);
+    const double level = env->simulator().state().propeller_level;
+    EXPECT_EQ(r.reward, waypoint_reward(env->task().reward, d_prev, r.info.distance_m, 125.0, level).reward);
+    // the observation carries the same distance: 2 d / D_max - 1
+    EXPECT_NEAR(obs[0], std::min(1.0, 2.0 * r.info.distance_m / 125.0 - 1.0), 1e-6);
+    d_prev = r.info.distance_m;
+    if (r.terminated || r.truncated) break;
+  }
+}
+
+TEST(WaypointEnv, TruncatedOnStepThreeHundredWhenNothingHappens) {
+  auto env = make_env("Eboat63-v0");
+  ResetOptions calm;
+  calm.wind_speed_mps = 0.0;
+  const Episode ep = run_episode(*env, 1, [](const float*, float* a) { a[0] = -1, a[1] = 0, a[2] = 0; }, calm);
+  EXPECT_EQ(ep.rewards.size(), 300u);
+  EXPECT_TRUE(ep.last.truncated);
+  EXPECT_FALSE(ep.last.terminated);
+  EXPECT_TRUE(ep.last.info.episode_end);
+  EXPECT_EQ(ep.last.info.episode_length, 300);
+  EXPECT_NEAR(ep.last.info.distance_m, 100.0, 0.5);
+}
+
+TEST(WaypointEnv, MotoringAwayEndsBeyondDmaxWithMinusOne) {
+  auto env = make_env("Eboat63-v0");
+  ResetOptions o;
+  o.wind_speed_mps = 0.0;
+  o.heading_rad = kPi;  // stern to the waypoint
+  const Episode ep = run_episode(*env, 1, [](const float*, float* a) { a[0] = -1, a[1] = 0, a[2] = 1; }, o);
+  EXPECT_TRUE(ep.last.terminated);
+  EXPECT_FALSE(ep.last.truncated);
+  EXPECT_EQ(ep.last.reward, -1.0);
+  EXPECT_FALSE(ep.last.info.is_success);
+  EXPECT_GT(ep.last.info.distance_m, 125.0);
+  EXPECT_LT(ep.rewards.size(), 10u);  // 25 m at ~3.5 m/s
+  double sum = 0.0;
+  for (double r : ep.rewards) sum += r;
+  EXPECT_DOUBLE_EQ(ep.last.info.episode_return, sum);
+}
+
+TEST(WaypointEnv, OracleReachesTheWaypointInMostEpisodes) {
+  auto env = make_env("Eboat63-v0");
+  int success = 0;
+  double total = 0.0;
+  const int n = 40;
+  for (int seed = 0; seed < n; ++seed) {
+    const Episode ep = run_episode(*env, seed, [](const float* o, float* a) { testing::oracle_action(o, a, true); });
+    success += ep.last.info.is_success;
+    if (ep.last.info.is_success) {
+      EXPECT_EQ(ep.last.reward, 1.0);
+      EXPECT_TRUE(ep.last.terminated);
+    }
+    total += ep.last.info.episode_return;
+  }
+  EXPECT_GE(success, n * 9 / 10);
+  EXPECT_GT(total / n, 0.9);  // +1 at the goal plus (propeller-cut) progress: at most 1.076
+}
+
+TEST(WaypointEnv, BadActionsAreRejected) {
+  auto env = make_env("Eboat63-v0");
+  std::vector<float> obs(5);
+  EnvInfo info;
+  StepResult r;
+  const float ok[3] = {0, 0, 0};
+  EXPECT_THROW(env->step(ok, obs.data(), r), std::logic_error);  // before reset
+  env->reset(0, {}, obs.data(), info);
+  const float nan[3] = {0, std::nanf(""), 0};
+  EXPECT_THROW(env->step(nan, obs.data(), r), std::invalid_argument);
+  const float inf[3] = {INFINITY, 0, 0};
+  EXPECT_THROW(env->step(inf, obs.data(), r), std::invalid_argument);
+  EXPECT_EQ(env->steps(), 0);  // nothing moved
+  env->step(ok, obs.data(), r);
+  EXPECT_EQ(env->steps(), 1);
+}
+
+TEST(WaypointEnv, StepAfterTheEpisodeEndedNeedsAReset) {
+  auto env = make_env("Eboat63-v0", "{max_episode_steps: 2}");
+  std::vector<float> obs(5);
+  EnvInfo info;
+  StepResult r;
+  const float a[3] = {0, 0, 0};
+  env->reset(0, {}, obs.data(), info);
+  env->step(a, obs.data(), r);
+  env->step(a, obs.data(), r);
+  EXPECT_TRUE(r.truncated);
+  EXPECT_FALSE(env->running());
+  EXPECT_THROW(env->step(a, obs.data(), r), std::logic_error);
+}
+
+TEST(WaypointEnv, Eboat53StartsHeadingAtTheWaypoint) {
+  auto env = make_env("Eboat53-v0");
+  std::vector<float> obs(5);
+  EnvInfo info;
+  env->reset(3, {}, obs.data(), info);
+  EXPECT_EQ(info.heading0_rad, 0.0);
+  EXPECT_NEAR(obs[0], 2.0 * 100.0 / 120.0 - 1.0, 1e-6);  // D_max = 1.2 D_0
+  EXPECT_NEAR(obs[1], 0.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace brisa::rl
