@@ -8,6 +8,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The Python module links the static libraries: build them position
+# independent, without semantic interposition (keeps same-TU inlining).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # AVX2 + FMA when the build machine has them (every x86-64 server of the
@@ -22,7 +25,7 @@ if(BRISA_AVX2 AND EXISTS /proc/cpuinfo)
   endif()
 endif()
 
-add_compile_options(-Wall -Wextra -Wpedantic)
+add_compile_options(-Wall -Wextra -Wpedantic -fno-semantic-interposition)
 if(BRISA_AVX2)
   add_compile_options(-mavx2 -mfma -ffp-contract=fast)
 endif()
@@ -56,6 +59,27 @@ file(GLOB_RECURSE BRISA_CLI_SRC CONFIGURE_DEPENDS src/apps/cli/*.cc)
 add_executable(brisa ${BRISA_CLI_SRC})
 target_link_libraries(brisa PRIVATE brisa_rl nlohmann_json::nlohmann_json CLI11::CLI11)
 
+# Python module `brisa` (python/brisa/ + the compiled _brisa) in build/python/.
+# Configure with -DPython3_EXECUTABLE=/usr/bin/python3 (the Makefile does).
+find_package(Python3 COMPONENTS Interpreter Development)
+find_package(pybind11 CONFIG QUIET)
+set(BRISA_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
+if(Python3_FOUND AND pybind11_FOUND)
+  pybind11_add_module(_brisa src/apps/python/module.cc)
+  target_link_libraries(_brisa PRIVATE brisa_rl)
+  set_target_properties(_brisa PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${BRISA_PYTHON_DIR}/brisa)
+  file(GLOB BRISA_PY_SRC CONFIGURE_DEPENDS python/brisa/*.py)
+  add_custom_target(brisa_python_files ALL
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${BRISA_PYTHON_DIR}/brisa
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${BRISA_PY_SRC} ${BRISA_PYTHON_DIR}/brisa/
+    COMMENT "Python package -> ${BRISA_PYTHON_DIR}/brisa")
+  add_dependencies(_brisa brisa_python_files)
+  target_compile_definitions(brisa PRIVATE BRISA_PYTHON_EXE="${Python3_EXECUTABLE}"
+                                           BRISA_PYTHON_DIR="${BRISA_PYTHON_DIR}")
+else()
+  message(WARNING "pybind11 or Python3 development files not found: the Python module is not built")
+endif()
+
 enable_testing()
 find_package(GTest REQUIRED)
 file(GLOB_RECURSE BRISA_TEST_SRC CONFIGURE_DEPENDS tests/*_test.cc)
@@ -70,6 +94,12 @@ foreach(t ${BRISA_CLI_TESTS})
   get_filename_component(n ${t} NAME_WE)
   add_test(NAME cli.${n} COMMAND bash ${t} $<TARGET_FILE:brisa> ${CMAKE_SOURCE_DIR})
 endforeach()
+
+if(TARGET _brisa)
+  add_test(NAME python.pytest
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
+  set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "PYTHONPATH=${BRISA_PYTHON_DIR}" TIMEOUT 600)
+endif()
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= 2
 PY ?= /usr/bin/python3
 
-.PHONY: all deps configure build test demo bench clean
+.PHONY: all deps configure build test demo bench install-python clean
 
 all: build
 
@@ -11,7 +11,7 @@ deps:
 	@scripts/install-deps.sh
 
 $(BUILD)/CMakeCache.txt:
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=$(PY)
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=$(PY) -DPYTHON_EXECUTABLE=$(PY)
 
 configure: $(BUILD)/CMakeCache.txt
 
@@ -26,6 +26,11 @@ demo: build
 
 bench: build
 	$(BUILD)/bin/brisa bench
+
+# The Python package (with its data) into $(PY)'s site-packages; no pip needed.
+# PYTHON_PREFIX=DIR installs into DIR instead (e.g. a user directory on PYTHONPATH).
+install-python: build
+	@scripts/install-python.sh $(PY) $(BUILD)/python/brisa data $(PYTHON_PREFIX)
 
 clean:
 	rm -rf $(BUILD)

@@ -11,6 +11,7 @@ packages=(
   nlohmann-json3-dev     # JSON outputs
   libgeographiclib-dev   # GPS lat/lon
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3-dev pybind11-dev python3-numpy python3-pytest   # Python module `brisa` for /usr/bin/python3
 )
 
 missing=()

@@ -1,6 +1,6 @@
 # `brisa bench --json` prints one valid JSON object with the documented keys.
 source "$(dirname "$0")/testlib.bash" "$@"
-expect_rc 0 "$BRISA" bench --json --steps 300
+expect_rc 0 "$BRISA" bench --json --steps 300 --env-seconds 0.2
 $PY - "$OUT" <<'PYEOF' || fail "bench --json: $(head -c 600 "$OUT")"
 import json, sys
 j = json.load(open(sys.argv[1]))
@@ -13,9 +13,16 @@ for name, comps in (("physics", 8), ("physics_calm", 0)):
     if not p.get("ns_per_step", 0) > 0: bad.append(name + ".ns_per_step")
     if abs(p.get("real_time_factor", 0) - p.get("dt_s", 0) * 1e9 / p.get("ns_per_step", 1)) > 1e-6 * p.get("real_time_factor", 1):
         bad.append(name + ".real_time_factor")
+env = j.get("env", {}).get("Eboat63-v0", {})
+for k in ("steps_per_s_single", "vector16_threads1_steps_per_s", "vector16_threads2_steps_per_s",
+          "python_vector16_threads2_steps_per_s"):
+    if k not in env: bad.append("env.Eboat63-v0." + k)
+    elif k != "python_vector16_threads2_steps_per_s" and not env[k] > 0: bad.append("env.Eboat63-v0." + k + " > 0")
+if env.get("python_vector16_threads2_steps_per_s") is None and not env.get("python_note"):
+    bad.append("env.Eboat63-v0.python_note (python figure missing without a reason)")
 if bad: print("\n".join(bad))
 sys.exit(1 if bad else 0)
 PYEOF
-expect_rc 0 "$BRISA" bench --steps 300
+expect_rc 0 "$BRISA" bench --steps 300 --env-seconds 0
 expect_in "$OUT" "ns/step"
 finish

@@ -1,6 +1,9 @@
-// brisa bench [--json] [--steps N]: physics throughput of the E-Boat on one
-// thread (sim/bench_condition.h), calm water and 8-component waves. Each
-// figure is the median of 5 timed repetitions from the same warmed-up state.
+// brisa bench [--json] [--steps N] [--env-seconds S]: physics throughput of
+// the E-Boat on one thread (sim/bench_condition.h), calm water and
+// 8-component waves, each the median of 5 timed repetitions from the same
+// warmed-up state; then env steps per second of the RL task Eboat63-v0
+// (rl/throughput.h): one env, VectorEnv of 16 on 1 and 2 threads, and the
+// Python VectorEnv (python3 -m brisa.bench) when the module is built.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -8,11 +11,14 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
+#include <string>
 #include <stdexcept>
 #include <vector>
 
 #include "apps/cli/cli_common.h"
 #include "apps/cli/machine_info.h"
+#include "rl/throughput.h"
 #include "sim/bench_condition.h"
 #include "sim/io/boat_yaml.h"
 
@@ -27,7 +33,54 @@ constexpr int kWaveComponents = 8;
 struct BenchOptions {
   bool json = false;
   long steps = 0;  // per repetition; 0 = calibrate to kTargetRepetitionS
+  double env_seconds = 1.0;  // per env figure; 0 = skip the env section
 };
+
+constexpr const char* kEnvTask = "Eboat63-v0";
+constexpr int kVectorEnvs = 16;
+
+struct EnvFigures {
+  double single = 0.0, vector_t1 = 0.0, vector_t2 = 0.0;
+  std::optional<double> python_t2;
+  std::string python_note;
+};
+
+// Runs `python3 -m brisa.bench` on the built package; nullopt when it cannot.
+std::optional<double> python_vector_rate(double seconds, std::string& note) {
+#if defined(BRISA_PYTHON_EXE) && defined(BRISA_PYTHON_DIR)
+  const std::string cmd = std::string("PYTHONPATH='") + BRISA_PYTHON_DIR + "' '" + BRISA_PYTHON_EXE +
+                          "' -m brisa.bench --task " + kEnvTask + " --num-envs " + std::to_string(kVectorEnvs) +
+                          " --threads 2 --seconds " + std::to_string(seconds) + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) {
+    note = "could not start " BRISA_PYTHON_EXE;
+    return std::nullopt;
+  }
+  std::string out;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  const int rc = pclose(p);
+  try {
+    if (rc == 0) return nlohmann::json::parse(out).at("steps_per_s").get<double>();
+  } catch (const std::exception&) {
+  }
+  note = "python3 -m brisa.bench failed: " + out.substr(0, 300);
+  return std::nullopt;
+#else
+  (void)seconds;
+  note = "the Python module was not built (pybind11 missing)";
+  return std::nullopt;
+#endif
+}
+
+EnvFigures measure_env_figures(double seconds) {
+  EnvFigures f;
+  f.single = rl::measure_env(kEnvTask, seconds).steps_per_s;
+  f.vector_t1 = rl::measure_vector_env(kEnvTask, kVectorEnvs, 1, seconds).steps_per_s;
+  f.vector_t2 = rl::measure_vector_env(kEnvTask, kVectorEnvs, 2, seconds).steps_per_s;
+  f.python_t2 = python_vector_rate(seconds, f.python_note);
+  return f;
+}
 
 struct Figure {
   int wave_components = 0;
@@ -79,6 +132,8 @@ int run_bench(const BenchOptions& o) {
   const BoatModel m = load_boat(resolve_boat_path("eboat", ""));
   const Figure calm = measure(m, 0, o.steps);
   const Figure waves = measure(m, kWaveComponents, o.steps);
+  std::optional<EnvFigures> env;
+  if (o.env_seconds > 0.0) env = measure_env_figures(o.env_seconds);
   const MachineInfo machine = machine_info();
   const char* condition =
       "E-Boat, 12 kn beam reach (wind from 270, heading 000), sheet 45 deg, rudder 2 deg, "
@@ -91,6 +146,19 @@ int run_bench(const BenchOptions& o) {
     j["waves"] = "JONSWAP H_s 0.3 m, T_p 3 s, from 270, spread 30 deg, steepness 0.5";
     j["physics"] = figure_json(waves);
     j["physics_calm"] = figure_json(calm);
+    if (env) {
+      nlohmann::ordered_json e;
+      e["steps_per_s_single"] = env->single;
+      e["vector16_threads1_steps_per_s"] = env->vector_t1;
+      e["vector16_threads2_steps_per_s"] = env->vector_t2;
+      e["python_vector16_threads2_steps_per_s"] =
+          env->python_t2 ? nlohmann::ordered_json(*env->python_t2) : nlohmann::ordered_json(nullptr);
+      if (!env->python_t2) e["python_note"] = env->python_note;
+      e["control_period_s"] = 2.0;
+      e["seconds_per_figure"] = o.env_seconds;
+      e["actions"] = "uniform random in [-1, 1]";
+      j["env"] = {{kEnvTask, e}};
+    }
     std::printf("%s\n", j.dump(2).c_str());
     return kOk;
   }
@@ -106,6 +174,13 @@ int run_bench(const BenchOptions& o) {
                 label, f->ns_per_step, 1e9 / f->ns_per_step, f->dt_s * 1e9 / f->ns_per_step, kRepetitions,
                 f->steps);
   }
+  if (env) {
+    std::printf("env steps/s, %s (one step = 2 s simulated, random actions):\n", kEnvTask);
+    std::printf("  single env %9.0f   vector16 1 thread %9.0f   vector16 2 threads %9.0f   python vector16 2 threads %s\n",
+                env->single, env->vector_t1, env->vector_t2,
+                env->python_t2 ? std::to_string(static_cast<long>(*env->python_t2)).c_str()
+                               : ("n/a (" + env->python_note + ")").c_str());
+  }
   return kOk;
 }
 
@@ -118,6 +193,9 @@ Action add_bench_command(CLI::App& app) {
   sub->add_option("--steps", o->steps, "Timed steps per repetition (default: about 0.25 s worth)")
       ->check(CLI::Range(1L, 1000000000L))
       ->type_name("N");
+  sub->add_option("--env-seconds", o->env_seconds, "Seconds per env figure (0: skip the env section)")
+      ->check(CLI::Range(0.0, 600.0))
+      ->type_name("S");
   return [o] { return run_bench(*o); };
 }
 

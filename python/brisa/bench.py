@@ -1,0 +1,44 @@
+"""Python VectorEnv throughput (what `brisa bench` reports as
+python_vector16_threads2_steps_per_s): uniform random actions, drawn in
+advance so that only the env is timed.
+
+    python3 -m brisa.bench [--task Eboat63-v0] [--num-envs 16] [--threads 2] [--seconds 1]
+"""
+import argparse
+import json
+import time
+
+import numpy as np
+
+import brisa
+
+
+def measure(task: str, num_envs: int, threads: int, seconds: float) -> float:
+    env = brisa.make_vec(task, num_envs, num_threads=threads)
+    env.reset(seed=0)
+    actions = np.random.default_rng(1).uniform(-1, 1, (64,) + env.action_space.shape).astype(np.float32)
+    steps, k = 0, 0
+    t0 = time.perf_counter()
+    while True:
+        for _ in range(10):
+            env.step(actions[k % 64])
+            k += 1
+        steps += 10 * num_envs
+        elapsed = time.perf_counter() - t0
+        if elapsed >= seconds:
+            return steps / elapsed
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--task", default="Eboat63-v0")
+    p.add_argument("--num-envs", type=int, default=16)
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--seconds", type=float, default=1.0)
+    a = p.parse_args()
+    rate = measure(a.task, a.num_envs, a.threads, a.seconds)
+    print(json.dumps({"task": a.task, "num_envs": a.num_envs, "threads": a.threads, "steps_per_s": rate}))
+
+
+if __name__ == "__main__":
+    main()

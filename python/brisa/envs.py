@@ -1,0 +1,170 @@
+"""The Gymnasium API over the compiled core: `Env` (one task instance) and
+`VectorEnv` (N instances stepped in C++ threads, autoreset NEXT_STEP).
+They subclass gymnasium.Env / gymnasium.vector.VectorEnv when Gymnasium is
+importable and follow the same contract without it (docs/tasks.md)."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+
+from . import _brisa
+from .spaces import HAVE_GYMNASIUM, Box
+
+if HAVE_GYMNASIUM:  # pragma: no cover - depends on the machine
+    import gymnasium as _gym
+
+    _EnvBase = _gym.Env
+    _VectorBase = _gym.vector.VectorEnv
+else:
+    _EnvBase = object
+    _VectorBase = object
+
+
+def _overrides_text(overrides: dict) -> str:
+    return json.dumps(overrides) if overrides else ""
+
+
+def _check_action(action, shape) -> np.ndarray:
+    a = np.asarray(action)
+    if a.dtype.kind != "f":
+        raise ValueError(f"action has dtype {a.dtype}, expected a floating dtype (float32) of shape {shape}")
+    if a.shape != shape:
+        raise ValueError(f"action has shape {a.shape}, expected {shape} (float32 in [-1, 1])")
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"action {a.tolist()} has a non-finite value; expected finite values in [-1, 1]")
+    return a.astype(np.float32, copy=False)
+
+
+def _seed_value(seed):
+    if seed is None:
+        return None
+    seed = int(seed)
+    if seed < 0:
+        raise ValueError(f"seed {seed}: expected a non-negative integer")
+    return seed
+
+
+class Env(_EnvBase):
+    """One waypoint-task env: `reset(seed=None, options=None) -> (obs, info)`,
+    `step(action) -> (obs, reward, terminated, truncated, info)`."""
+
+    metadata = {"render_modes": [], "render_fps": 0.5}
+
+    def __init__(self, task_id: str = "Eboat63-v0", render_mode=None, **overrides):
+        if render_mode is not None:
+            raise ValueError(f"render_mode {render_mode!r}: Brisa envs render nothing (render_modes: [])")
+        self.render_mode = None
+        self._core = _brisa.Env(task_id, _overrides_text(overrides))
+        self.task = self._core.task
+        self.metadata = dict(self.metadata, render_fps=1.0 / self.task["control_period_s"])
+        self.observation_space = Box(np.array(self._core.obs_low, np.float32),
+                                     np.array(self._core.obs_high, np.float32), dtype=np.float32)
+        self.action_space = Box(np.array(self._core.act_low, np.float32),
+                                np.array(self._core.act_high, np.float32), dtype=np.float32)
+        self._np_random = None
+        self._np_random_seed = None
+
+    # np_random as in gymnasium.Env (only when it is not the base class)
+    if not HAVE_GYMNASIUM:
+
+        @property
+        def np_random(self) -> np.random.Generator:
+            if self._np_random is None:
+                self._np_random = np.random.default_rng()
+            return self._np_random
+
+        @property
+        def unwrapped(self):
+            return self
+
+        def close(self):
+            pass
+
+        def render(self):
+            return None
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        if HAVE_GYMNASIUM:  # pragma: no cover
+            super().reset(seed=seed)
+        elif seed is not None:
+            self._np_random = np.random.default_rng(seed)
+            self._np_random_seed = seed
+        return self._core.reset(_seed_value(seed), dict(options or {}))
+
+    def step(self, action):
+        a = _check_action(action, self.action_space.shape)
+        obs, reward, terminated, truncated, info = self._core.step(a)
+        return obs, float(reward), bool(terminated), bool(truncated), info
+
+    def __repr__(self) -> str:
+        return f"<brisa.Env {self.task['id']}>"
+
+
+class VectorEnv(_VectorBase):
+    """N envs of one task in C++ threads (`num_threads`), autoreset NEXT_STEP:
+    the step after an episode ends returns that env's first observation
+    with reward 0 and terminated = truncated = False. reset(seed) seeds env i
+    with seed + i. Batched calls release the GIL."""
+
+    metadata = {"render_modes": [], "autoreset_mode": "NextStep"}
+
+    def __init__(self, task_id: str = "Eboat63-v0", num_envs: int = 1, num_threads: int | None = None,
+                 **overrides):
+        if num_envs < 1:
+            raise ValueError(f"num_envs {num_envs}: expected >= 1")
+        self._core = _brisa.VectorEnv(task_id, _overrides_text(overrides), int(num_envs),
+                                      0 if num_threads is None else int(num_threads))
+        self.task = self._core.task
+        self.num_envs = self._core.num_envs
+        self.num_threads = self._core.num_threads
+        single = _brisa.Env(task_id, _overrides_text(overrides))
+        self.single_observation_space = Box(np.array(single.obs_low, np.float32),
+                                            np.array(single.obs_high, np.float32), dtype=np.float32)
+        self.single_action_space = Box(np.array(single.act_low, np.float32),
+                                       np.array(single.act_high, np.float32), dtype=np.float32)
+        n = self.num_envs
+        self.observation_space = Box(np.tile(self.single_observation_space.low, (n, 1)),
+                                     np.tile(self.single_observation_space.high, (n, 1)), dtype=np.float32)
+        self.action_space = Box(np.tile(self.single_action_space.low, (n, 1)),
+                                np.tile(self.single_action_space.high, (n, 1)), dtype=np.float32)
+        if HAVE_GYMNASIUM:  # pragma: no cover
+            try:
+                self.metadata = dict(self.metadata, autoreset_mode=_gym.vector.AutoresetMode.NEXT_STEP)
+            except AttributeError:
+                pass
+        self.render_mode = None
+        self.closed = False
+
+    @staticmethod
+    def _infos(raw: dict) -> dict:
+        """Gymnasium vector infos: a value array per key and its `_key` mask;
+        `episode` {r, l} (RecordEpisodeStatistics' layout) where an episode ended."""
+        end = raw.pop("episode_end")
+        ret = raw.pop("episode_return")
+        length = raw.pop("episode_length")
+        infos = {}
+        full = np.ones_like(end)
+        for key, value in raw.items():
+            infos[key] = value
+            infos["_" + key] = full
+        infos["episode"] = {"r": np.where(end, ret, 0.0), "l": np.where(end, length, 0), "_r": end, "_l": end}
+        infos["_episode"] = end
+        return infos
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        if isinstance(seed, (list, tuple)):
+            raise ValueError("seed: give one integer (env i gets seed + i) or None")
+        obs, raw = self._core.reset(_seed_value(seed), dict(options or {}))
+        return obs, self._infos(raw)
+
+    def step(self, actions):
+        a = _check_action(actions, self.action_space.shape)
+        obs, rewards, terminated, truncated, raw = self._core.step(a)
+        return obs, rewards, terminated, truncated, self._infos(raw)
+
+    def close(self, **kwargs):
+        self.closed = True
+
+    def __repr__(self) -> str:
+        return f"<brisa.VectorEnv {self.task['id']} x{self.num_envs}, {self.num_threads} threads>"

@@ -1,0 +1,227 @@
+// The compiled core of the Python package `brisa` (python/brisa/): thin
+// bindings of WaypointEnv and VectorEnv over numpy buffers. The Gymnasium
+// API (spaces, info dicts, registration) lives in python/brisa/*.py.
+// Batched calls release the GIL; results are written by C++ straight into
+// freshly allocated numpy arrays (no intermediate copy).
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "sim/io/boat_yaml.h"
+#include "rl/io/task_yaml.h"
+#include "rl/registry.h"
+#include "rl/throughput.h"
+#include "rl/vector_env.h"
+
+namespace py = pybind11;
+using namespace brisa::rl;
+
+namespace {
+
+using F32 = py::array_t<float, py::array::c_style | py::array::forcecast>;
+
+ResetOptions reset_options(const py::dict& o) {
+  ResetOptions r;
+  const auto get = [&](const char* key, std::optional<double>& out) {
+    if (o.contains(key)) out = o[key].cast<double>();
+  };
+  get("wind_speed_mps", r.wind_speed_mps);
+  get("wind_from_rad", r.wind_from_rad);
+  get("heading_rad", r.heading_rad);
+  get("waypoint_distance_m", r.waypoint_distance_m);
+  get("waypoint_bearing_rad", r.waypoint_bearing_rad);
+  for (const auto& item : o) {
+    const auto key = item.first.cast<std::string>();
+    if (key != "wind_speed_mps" && key != "wind_from_rad" && key != "heading_rad" &&
+        key != "waypoint_distance_m" && key != "waypoint_bearing_rad")
+      throw py::value_error("reset options: unknown key '" + key +
+                            "' (known: wind_speed_mps, wind_from_rad, heading_rad, waypoint_distance_m, "
+                            "waypoint_bearing_rad)");
+  }
+  return r;
+}
+
+py::dict info_dict(const EnvInfo& i) {
+  py::dict d;
+  d["is_success"] = i.is_success;
+  d["distance_m"] = i.distance_m;
+  d["collided"] = i.collided;
+  d["physics_diverged"] = i.physics_diverged;
+  d["wind_speed_mps"] = i.wind_speed_mps;
+  d["wind_from_rad"] = i.wind_from_rad;
+  d["heading0_rad"] = i.heading0_rad;
+  if (i.episode_end) {
+    py::dict ep;
+    ep["r"] = i.episode_return;
+    ep["l"] = i.episode_length;
+    d["episode"] = ep;
+  }
+  return d;
+}
+
+// Struct-of-arrays view of N infos, for the Python VectorEnv.
+py::dict info_arrays(const std::vector<EnvInfo>& infos) {
+  const auto n = static_cast<py::ssize_t>(infos.size());
+  py::array_t<bool> success(n), collided(n), diverged(n), end(n);
+  py::array_t<double> distance(n), ret(n), wind(n), from(n), heading(n);
+  py::array_t<std::int32_t> length(n);
+  for (py::ssize_t k = 0; k < n; ++k) {
+    const EnvInfo& i = infos[static_cast<std::size_t>(k)];
+    success.mutable_at(k) = i.is_success;
+    collided.mutable_at(k) = i.collided;
+    diverged.mutable_at(k) = i.physics_diverged;
+    end.mutable_at(k) = i.episode_end;
+    distance.mutable_at(k) = i.distance_m;
+    ret.mutable_at(k) = i.episode_return;
+    length.mutable_at(k) = i.episode_length;
+    wind.mutable_at(k) = i.wind_speed_mps;
+    from.mutable_at(k) = i.wind_from_rad;
+    heading.mutable_at(k) = i.heading0_rad;
+  }
+  py::dict d;
+  d["is_success"] = success;
+  d["distance_m"] = distance;
+  d["collided"] = collided;
+  d["physics_diverged"] = diverged;
+  d["wind_speed_mps"] = wind;
+  d["wind_from_rad"] = from;
+  d["heading0_rad"] = heading;
+  d["episode_end"] = end;
+  d["episode_return"] = ret;
+  d["episode_length"] = length;
+  return d;
+}
+
+void check_action(const F32& a, py::ssize_t rows, py::ssize_t dim) {
+  const bool single = rows < 0;
+  const bool ok = single ? (a.ndim() == 1 && a.shape(0) == dim)
+                         : (a.ndim() == 2 && a.shape(0) == rows && a.shape(1) == dim);
+  if (!ok) {
+    std::string got = "(";
+    for (py::ssize_t i = 0; i < a.ndim(); ++i) got += (i ? ", " : "") + std::to_string(a.shape(i));
+    got += a.ndim() == 1 ? ",)" : ")";
+    const std::string want = single ? "(" + std::to_string(dim) + ",)"
+                                    : "(" + std::to_string(rows) + ", " + std::to_string(dim) + ")";
+    throw py::value_error("action has shape " + got + ", expected " + want + " (float32 in [-1, 1])");
+  }
+}
+
+std::vector<float> as_vector(const std::vector<float>& v) { return v; }
+
+py::dict task_dict(const TaskSpec& t) {
+  py::dict d;
+  d["id"] = t.id;
+  d["file"] = t.file;
+  d["description"] = t.description;
+  d["boat_file"] = t.boat_file;
+  d["control_period_s"] = t.control_period_s;
+  d["physics_dt_s"] = t.physics_dt_s;
+  d["max_episode_steps"] = t.max_episode_steps;
+  return d;
+}
+
+class PyEnv {
+ public:
+  PyEnv(const std::string& id, const std::string& overrides) : env_(make_env(id, overrides)) {}
+  int obs_dim() const { return static_cast<int>(env_->observation_space().dim()); }
+  int act_dim() const { return static_cast<int>(env_->action_space().dim()); }
+  py::tuple reset(std::optional<std::uint64_t> seed, const py::dict& options) {
+    py::array_t<float> obs(obs_dim());
+    EnvInfo info;
+    env_->reset(seed, reset_options(options), obs.mutable_data(), info);
+    return py::make_tuple(obs, info_dict(info));
+  }
+  py::tuple step(const F32& action) {
+    check_action(action, -1, act_dim());
+    py::array_t<float> obs(obs_dim());
+    StepResult r;
+    env_->step(action.data(), obs.mutable_data(), r);
+    return py::make_tuple(obs, r.reward, r.terminated, r.truncated, info_dict(r.info));
+  }
+  const WaypointEnv& env() const { return *env_; }
+
+ private:
+  std::unique_ptr<WaypointEnv> env_;
+};
+
+class PyVectorEnv {
+ public:
+  PyVectorEnv(const std::string& id, const std::string& overrides, int num_envs, int num_threads)
+      : v_(load_task_spec(id, overrides), num_envs, num_threads), infos_(static_cast<std::size_t>(num_envs)) {}
+  const VectorEnv& vec() const { return v_; }
+  py::tuple reset(std::optional<std::uint64_t> seed, const py::dict& options) {
+    const ResetOptions o = reset_options(options);
+    py::array_t<float> obs({v_.num_envs(), v_.obs_dim()});
+    float* po = obs.mutable_data();
+    {
+      py::gil_scoped_release release;
+      v_.reset(seed, po, infos_.data(), o);
+    }
+    return py::make_tuple(obs, info_arrays(infos_));
+  }
+  py::tuple step(const F32& actions) {
+    check_action(actions, v_.num_envs(), v_.act_dim());
+    const py::ssize_t n = v_.num_envs();
+    py::array_t<float> obs({n, static_cast<py::ssize_t>(v_.obs_dim())}), rew(n);
+    py::array_t<bool> term(n), trunc(n);
+    float *po = obs.mutable_data(), *pr = rew.mutable_data();
+    auto* pt = reinterpret_cast<std::uint8_t*>(term.mutable_data());
+    auto* pu = reinterpret_cast<std::uint8_t*>(trunc.mutable_data());
+    const float* pa = actions.data();
+    {
+      py::gil_scoped_release release;
+      v_.step(pa, po, pr, pt, pu, infos_.data());
+    }
+    return py::make_tuple(obs, rew, term, trunc, info_arrays(infos_));
+  }
+
+ private:
+  VectorEnv v_;
+  std::vector<EnvInfo> infos_;
+};
+
+}  // namespace
+
+PYBIND11_MODULE(_brisa, m) {
+  m.doc() = "Brisa compiled core (use the `brisa` package)";
+  static_assert(sizeof(bool) == 1, "numpy bool buffers are written as bytes");
+  py::register_exception<brisa::InputError>(m, "InputError", PyExc_ValueError);
+  m.attr("__version__") = BRISA_VERSION;
+  m.def("task_ids", &task_ids, "Ids of the shipped tasks (data/tasks/*.yaml)");
+  m.def("data_dir", &brisa::brisa_data_dir, "Directory of the shipped data");
+
+  py::class_<PyEnv>(m, "Env")
+      .def(py::init<const std::string&, const std::string&>(), py::arg("task_id"), py::arg("overrides") = "")
+      .def_property_readonly("obs_dim", &PyEnv::obs_dim)
+      .def_property_readonly("act_dim", &PyEnv::act_dim)
+      .def_property_readonly("obs_low", [](const PyEnv& e) { return as_vector(e.env().observation_space().low); })
+      .def_property_readonly("obs_high", [](const PyEnv& e) { return as_vector(e.env().observation_space().high); })
+      .def_property_readonly("act_low", [](const PyEnv& e) { return as_vector(e.env().action_space().low); })
+      .def_property_readonly("act_high", [](const PyEnv& e) { return as_vector(e.env().action_space().high); })
+      .def_property_readonly("task", [](const PyEnv& e) { return task_dict(e.env().task()); })
+      .def_property_readonly("steps", [](const PyEnv& e) { return e.env().steps(); })
+      .def("reset", &PyEnv::reset, py::arg("seed") = py::none(), py::arg("options") = py::dict())
+      .def("step", &PyEnv::step, py::arg("action"));
+
+  py::class_<PyVectorEnv>(m, "VectorEnv")
+      .def(py::init<const std::string&, const std::string&, int, int>(), py::arg("task_id"),
+           py::arg("overrides"), py::arg("num_envs"), py::arg("num_threads"))
+      .def_property_readonly("num_envs", [](const PyVectorEnv& v) { return v.vec().num_envs(); })
+      .def_property_readonly("num_threads", [](const PyVectorEnv& v) { return v.vec().num_threads(); })
+      .def_property_readonly("obs_dim", [](const PyVectorEnv& v) { return v.vec().obs_dim(); })
+      .def_property_readonly("act_dim", [](const PyVectorEnv& v) { return v.vec().act_dim(); })
+      .def_property_readonly("task", [](const PyVectorEnv& v) { return task_dict(v.vec().task()); })
+      .def("reset", &PyVectorEnv::reset, py::arg("seed") = py::none(), py::arg("options") = py::dict())
+      .def("step", &PyVectorEnv::step, py::arg("actions"));
+
+  m.def("measure_vector_env", [](const std::string& id, int n, int threads, double seconds) {
+    const Throughput t = measure_vector_env(id, n, threads, seconds);
+    return t.steps_per_s;
+  });
+}

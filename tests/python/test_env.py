@@ -1,0 +1,164 @@
+"""brisa.Env against the Gymnasium API contract (reset/step signatures and
+types, spaces, seeding, render_mode, metadata, np_random) and the task's
+reward, terminations and truncation (docs/tasks.md)."""
+import numpy as np
+import pytest
+
+import brisa
+from conftest import oracle
+
+
+def test_tasks_are_listed():
+    assert {"Eboat62-v0", "Eboat63-v0", "Eboat53-v0"} <= set(brisa.task_ids())
+
+
+def test_reset_and_step_types(env63):
+    assert env63.render_mode is None
+    assert env63.metadata["render_modes"] == []
+    assert env63.observation_space.shape == (5,) and env63.observation_space.dtype == np.float32
+    assert env63.action_space.shape == (3,) and env63.action_space.dtype == np.float32
+    assert np.all(env63.action_space.low == -1) and np.all(env63.action_space.high == 1)
+    out = env63.reset(seed=0)
+    assert isinstance(out, tuple) and len(out) == 2
+    obs, info = out
+    assert isinstance(obs, np.ndarray) and obs.dtype == np.float32 and obs.shape == (5,)
+    assert isinstance(info, dict) and info["distance_m"] == 100.0
+    assert env63.observation_space.contains(obs)
+    out = env63.step(env63.action_space.sample())
+    assert len(out) == 5
+    obs, reward, terminated, truncated, info = out
+    assert obs.dtype == np.float32 and obs.shape == (5,)
+    assert type(reward) is float and type(terminated) is bool and type(truncated) is bool
+    for key in ("is_success", "distance_m", "collided", "physics_diverged"):
+        assert key in info
+
+
+def test_two_action_task():
+    env = brisa.make("Eboat62-v0")
+    assert env.action_space.shape == (2,)
+    env.reset(seed=1)
+    env.step(np.zeros(2, np.float32))
+
+
+def test_seeding_same_seed_same_episode_other_seed_differs(env63):
+    def episode(env, seed):
+        obs, _ = env.reset(seed=seed)
+        rng = np.random.default_rng(5)
+        rows = [obs]
+        for _ in range(30):
+            obs, *_rest = env.step(rng.uniform(-1, 1, 3).astype(np.float32))
+            rows.append(obs)
+            if _rest[1] or _rest[2]:
+                break
+        return np.array(rows)
+
+    a, b = episode(env63, 11), episode(brisa.make("Eboat63-v0"), 11)
+    assert np.array_equal(a, b)
+    assert not np.array_equal(a[0], episode(env63, 12)[0])
+
+
+def test_reset_without_seed_continues_and_np_random_is_seeded(env63):
+    o1, i1 = env63.reset(seed=3)
+    r1 = env63.np_random.random()
+    o2, i2 = env63.reset()
+    assert i1["wind_speed_mps"] != i2["wind_speed_mps"]
+    o3, _ = env63.reset(seed=3)
+    assert np.array_equal(o1, o3)
+    assert env63.np_random.random() == r1
+
+
+def test_observations_within_bounds_over_ten_thousand_random_steps():
+    env = brisa.make_vec("Eboat63-v0", 16, num_threads=2)
+    obs, _ = env.reset(seed=0)
+    space = env.single_observation_space
+    rng = np.random.default_rng(0)
+    for _ in range(625):  # 16 x 625 = 10,000 env steps
+        obs, *_ = env.step(rng.uniform(-1, 1, (16, 3)).astype(np.float32))
+        assert obs.dtype == np.float32
+        assert np.all(obs >= space.low) and np.all(obs <= space.high) and np.all(np.isfinite(obs))
+
+
+def test_reward_is_algorithm_two_without_propeller():
+    env = brisa.make("Eboat62-v0")
+    _, info = env.reset(seed=4)
+    d_prev, d_max = info["distance_m"], 125.0
+    rng = np.random.default_rng(1)
+    for _ in range(40):
+        _, reward, terminated, truncated, info = env.step(rng.uniform(-1, 1, 2).astype(np.float32))
+        d = info["distance_m"]
+        expected = 1.0 if d < 5 else -1.0 if d > d_max else (d_prev - d) / d_max
+        assert reward == pytest.approx(expected, abs=1e-12)
+        d_prev = d
+        if terminated or truncated:
+            break
+
+
+def test_oracle_succeeds_in_most_episodes(env63):
+    successes, returns = 0, []
+    for seed in range(20):
+        obs, _ = env63.reset(seed=seed)
+        while True:
+            obs, reward, terminated, truncated, info = env63.step(oracle(obs)[0])
+            if terminated or truncated:
+                break
+        successes += info["is_success"]
+        returns.append(info["episode"]["r"])
+        if info["is_success"]:
+            assert terminated and reward == 1.0
+    assert successes >= 18
+    assert np.mean(returns) > 0.9
+
+
+def test_motoring_away_terminates_with_minus_one(env63):
+    env63.reset(seed=0, options={"wind_speed_mps": 0.0, "heading_rad": np.pi})
+    for _ in range(20):
+        _, reward, terminated, truncated, info = env63.step(np.array([-1, 0, 1], np.float32))
+        if terminated:
+            break
+    assert terminated and not truncated and reward == -1.0
+    assert not info["is_success"] and info["distance_m"] > 125.0
+
+
+def test_truncated_at_300_steps(env63):
+    env63.reset(seed=0, options={"wind_speed_mps": 0.0})
+    for k in range(1, 301):
+        _, _, terminated, truncated, info = env63.step(np.array([-1, 0, 0], np.float32))
+        assert not terminated
+        assert truncated == (k == 300)
+    assert info["episode"]["l"] == 300
+
+
+def test_overrides_and_bad_overrides():
+    env = brisa.make("Eboat63-v0", max_episode_steps=3, reset={"wind_speed_mps": 4})
+    _, info = env.reset(seed=0)
+    assert info["wind_speed_mps"] == 4
+    with pytest.raises(ValueError, match="max_episode_step"):
+        brisa.make("Eboat63-v0", max_episode_step=3)
+    with pytest.raises(ValueError, match="unknown task id"):
+        brisa.make("Eboat00-v0")
+    with pytest.raises(ValueError, match="render"):
+        brisa.make("Eboat63-v0", render_mode="human")
+
+
+@pytest.mark.parametrize(
+    "action, message",
+    [
+        (np.zeros(2, np.float32), r"shape \(2,\), expected \(3,\)"),
+        (np.zeros((1, 3), np.float32), r"shape \(1, 3\), expected \(3,\)"),
+        (np.array([0, np.nan, 0], np.float32), "non-finite"),
+        (np.array([0, 0, np.inf], np.float32), "non-finite"),
+        (np.array([0, 0, 1]), "dtype int64"),
+        (np.array(["a", "b", "c"]), "dtype"),
+    ],
+)
+def test_bad_actions_raise_value_error(env63, action, message):
+    env63.reset(seed=0)
+    with pytest.raises(ValueError, match=message):
+        env63.step(action)
+    assert env63._core.steps == 0
+
+
+def test_bad_reset_options():
+    env = brisa.make("Eboat63-v0")
+    with pytest.raises(ValueError, match="unknown key 'wind'"):
+        env.reset(seed=0, options={"wind": 3})

@@ -1,0 +1,76 @@
+"""brisa.VectorEnv: shapes, seed + i, NEXT_STEP autoreset, thread-count
+determinism, bad actions."""
+import hashlib
+
+import numpy as np
+import pytest
+
+import brisa
+
+
+def test_shapes_and_spaces():
+    v = brisa.make_vec("Eboat63-v0", 4, num_threads=2)
+    assert v.num_envs == 4 and v.num_threads == 2
+    assert v.observation_space.shape == (4, 5) and v.action_space.shape == (4, 3)
+    assert v.single_observation_space.shape == (5,)
+    obs, infos = v.reset(seed=0)
+    assert obs.shape == (4, 5) and obs.dtype == np.float32
+    assert infos["distance_m"].shape == (4,) and infos["_distance_m"].all()
+    obs, rew, term, trunc, infos = v.step(v.action_space.sample())
+    assert rew.shape == (4,) and rew.dtype == np.float32
+    assert term.dtype == np.bool_ and trunc.dtype == np.bool_
+    assert v.metadata["autoreset_mode"] is not None
+
+
+def test_env_i_is_seeded_with_seed_plus_i():
+    v = brisa.make_vec("Eboat63-v0", 3, num_threads=1)
+    obs, _ = v.reset(seed=40)
+    for i in range(3):
+        o, _ = brisa.make("Eboat63-v0").reset(seed=40 + i)
+        assert np.array_equal(obs[i], o)
+
+
+def test_next_step_autoreset():
+    v = brisa.make_vec("Eboat63-v0", 2, num_threads=2, max_episode_steps=3)
+    v.reset(seed=1)
+    single = brisa.make("Eboat63-v0", max_episode_steps=3)
+    single.reset(seed=1)
+    zero = np.zeros((2, 3), np.float32)
+    for k in range(3):
+        obs, rew, term, trunc, infos = v.step(zero)
+        ref = single.step(zero[0])
+        assert np.array_equal(obs[0], ref[0])
+    assert trunc.all() and infos["_episode"].all() and (infos["episode"]["l"] == 3).all()
+    obs, rew, term, trunc, infos = v.step(np.ones((2, 3), np.float32))  # reset step: action ignored
+    ref_obs, _ = single.reset()
+    assert np.array_equal(obs[0], ref_obs)
+    assert (rew == 0).all() and not term.any() and not trunc.any()
+    assert not infos["_episode"].any()
+
+
+def test_bit_identical_for_one_two_and_eight_threads():
+    digests = []
+    for threads in (1, 2, 8):
+        v = brisa.make_vec("Eboat63-v0", 8, num_threads=threads)
+        v.reset(seed=7)
+        rng = np.random.default_rng(3)
+        h = hashlib.sha256()
+        for _ in range(125):  # 125 x 8 = 1,000 env steps
+            obs, rew, term, trunc, _ = v.step(rng.uniform(-1, 1, (8, 3)).astype(np.float32))
+            for a in (obs, rew, term, trunc):
+                h.update(a.tobytes())
+        digests.append(h.hexdigest())
+    assert digests[0] == digests[1] == digests[2]
+
+
+def test_bad_actions_raise_value_error():
+    v = brisa.make_vec("Eboat63-v0", 2, num_threads=2)
+    v.reset(seed=0)
+    with pytest.raises(ValueError, match=r"shape \(3,\), expected \(2, 3\)"):
+        v.step(np.zeros(3, np.float32))
+    bad = np.zeros((2, 3), np.float32)
+    bad[1, 2] = np.nan
+    with pytest.raises(ValueError, match="non-finite"):
+        v.step(bad)
+    with pytest.raises(ValueError, match="dtype"):
+        v.step(np.zeros((2, 3), np.int32))
