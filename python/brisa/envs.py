@@ -67,6 +67,7 @@ class Env(_EnvBase):
 
     # np_random as in gymnasium.Env (only when it is not the base class)
     if not HAVE_GYMNASIUM:
+        spec = None  # set by gymnasium.make when registered
 
         @property
         def np_random(self) -> np.random.Generator:

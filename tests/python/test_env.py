@@ -128,6 +128,15 @@ def test_truncated_at_300_steps(env63):
     assert info["episode"]["l"] == 300
 
 
+def test_step_after_the_end_needs_a_reset():
+    env = brisa.make("Eboat63-v0", max_episode_steps=1)
+    env.reset(seed=0)
+    assert env.step(np.zeros(3, np.float32))[3]
+    with pytest.raises(RuntimeError, match="reset"):
+        env.step(np.zeros(3, np.float32))
+    assert env.spec is None or env.spec.id.startswith("brisa/")
+
+
 def test_overrides_and_bad_overrides():
     env = brisa.make("Eboat63-v0", max_episode_steps=3, reset={"wind_speed_mps": 4})
     _, info = env.reset(seed=0)
