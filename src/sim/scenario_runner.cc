@@ -53,7 +53,11 @@ void ScenarioRunner::apply_due(std::int64_t k) {
   const auto& cmds = scenario_.controller.commands;
   for (; next_command_ < cmds.size() && command_steps_[next_command_] <= k; ++next_command_) {
     const ScriptedCommand& c = cmds[next_command_];
-    if (c.rudder_rad) command_.rudder_rad = *c.rudder_rad;
+    if (c.rudder_rad) {
+      command_.rudder_rad = *c.rudder_rad;
+      heading_ref_rad_.reset();
+    }
+    if (c.heading_rad) heading_ref_rad_ = *c.heading_rad;
     if (c.sheet_rad) command_.sheet_rad = *c.sheet_rad;
     if (c.propeller) command_.propeller = *c.propeller;
   }
@@ -128,6 +132,11 @@ const RunStats& ScenarioRunner::run(const RowSink& sink) {
     }
     if (k == n_steps_) break;
     const double n0 = sim_.state().eta[0], e0 = sim_.state().eta[1];
+    if (heading_ref_rad_) {
+      const BoatState& s = sim_.state();
+      command_.rudder_rad = autopilot_rudder(scenario_.controller.autopilot, *heading_ref_rad_, s.eta[5],
+                                             s.nu[5], deg2rad(sim_.model().params.rudder.max_angle_deg));
+    }
     sim_.step(command_);
     const BoatState& s = sim_.state();
     if (s.diverged) {

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "sim/io/scenario.h"
@@ -72,6 +73,7 @@ class ScenarioRunner {
   std::vector<std::int64_t> command_steps_, event_steps_;
   std::size_t next_command_ = 0, next_event_ = 0;
   Actuation command_;
+  std::optional<double> heading_ref_rad_;  ///< autopilot engaged (scripted heading_deg)
   double wind_speed_mps_ = 0.0, wind_from_rad_ = 0.0;
   double current_speed_mps_ = 0.0, current_to_rad_ = 0.0;
   std::size_t next_waypoint_ = 0;

@@ -111,6 +111,19 @@ TEST(ScenarioRunner, ScriptedCommandsArePiecewiseConstant) {
   EXPECT_EQ(rows[51].propeller, 2);
 }
 
+TEST(ScenarioRunner, HeadingCommandsEngageTheAutopilotUntilARudderCommand) {
+  Scenario s = base_scenario(40.0);
+  s.output.log_period_s = 1.0;
+  ScriptedCommand hold = command(0.0, std::nullopt, std::nullopt, 3);
+  hold.heading_rad = deg2rad(90.0);  // from heading north: turn to the east and hold
+  s.controller.commands = {hold, command(30.0, 0.0, std::nullopt, std::nullopt)};
+  const auto rows = run_rows(s);
+  for (int k = 20; k <= 30; ++k) EXPECT_NEAR(rows[k].heading_deg, 90.0, 2.0) << k;
+  EXPECT_NEAR(rows[29].rudder_cmd_deg, 0.0, 3.0);  // settled: little rudder
+  EXPECT_GT(std::abs(rows[2].rudder_cmd_deg), 30.0);  // the turn starts with a big rudder
+  EXPECT_EQ(rows[35].rudder_cmd_deg, 0.0);  // released by the rudder command at 30 s
+}
+
 TEST(ScenarioRunner, DefaultsBeforeTheFirstCommand) {
   Scenario s = base_scenario(0.2);
   s.controller.commands = {command(0.1, std::nullopt, 30.0, std::nullopt)};

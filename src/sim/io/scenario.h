@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/actuators/autopilot.h"
 #include "sim/fields/waves.h"
 #include "sim/state.h"
 
@@ -43,6 +44,7 @@ struct WaypointList {
 struct ScriptedCommand {
   double t_s = 0.0;
   std::optional<double> rudder_rad;
+  std::optional<double> heading_rad;  ///< autopilot: the rudder holds this compass heading
   std::optional<double> sheet_rad;
   std::optional<int> propeller;
 };
@@ -52,6 +54,7 @@ enum class ControllerType { scripted, pid, policy };
 struct ScenarioController {
   ControllerType type = ControllerType::scripted;
   std::vector<ScriptedCommand> commands;  ///< sorted by t_s
+  AutopilotGains autopilot;               ///< for commands with heading_rad
 };
 
 /// Weather change at t_s (only the given fields change).

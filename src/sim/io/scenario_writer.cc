@@ -102,6 +102,7 @@ void emit_controller(YAML::Emitter& out, const ScenarioController& c) {
     out << YAML::Flow << YAML::BeginMap;
     emit_number(out, "t_s", k.t_s);
     if (k.rudder_rad) emit_deg(out, "rudder_deg", *k.rudder_rad);
+    if (k.heading_rad) emit_deg(out, "heading_deg", *k.heading_rad);
     if (k.sheet_rad) emit_deg(out, "sheet_deg", *k.sheet_rad);
     if (k.propeller) {
       key(out, "propeller");
@@ -109,7 +110,12 @@ void emit_controller(YAML::Emitter& out, const ScenarioController& c) {
     }
     out << YAML::EndMap;
   }
-  out << YAML::EndSeq << YAML::EndMap;
+  out << YAML::EndSeq;
+  key(out, "autopilot");
+  out << YAML::Flow << YAML::BeginMap;
+  emit_number(out, "heading_gain", c.autopilot.heading_gain);
+  emit_number(out, "rate_gain_s", c.autopilot.rate_gain_s);
+  out << YAML::EndMap << YAML::EndMap;
 }
 
 void emit_events(YAML::Emitter& out, const std::vector<WeatherEvent>& events) {

@@ -115,6 +115,8 @@ void read_command(YamlMap& m, std::vector<ScriptedCommand>& cmds) {
     m.error("t_s", "must be >= the t_s of the command before (" + format_number(cmds.back().t_s) + ")");
   double rad = 0.0;
   if (read_deg(m, "rudder_deg", rad, Rule::range(-60.0, 60.0))) c.rudder_rad = rad;
+  if (read_deg(m, "heading_deg", rad)) c.heading_rad = wrap_pi(rad);
+  if (c.rudder_rad && c.heading_rad) m.error("heading_deg", "give rudder_deg or heading_deg, not both");
   if (read_deg(m, "sheet_deg", rad, Rule::range(0.0, 90.0))) c.sheet_rad = rad;
   int level = 0;
   if (m("propeller", level, Rule::range(-5, 5))) c.propeller = level;
@@ -131,6 +133,10 @@ void read_controller(YamlMap& m, ScenarioController& c) {
   }
   c.type = ControllerType::scripted;
   m.list("commands", [&](YamlMap& item, std::size_t) { read_command(item, c.commands); });
+  m.map("autopilot", [&](YamlMap& a) {
+    a("heading_gain", c.autopilot.heading_gain, Rule::nonnegative());
+    a("rate_gain_s", c.autopilot.rate_gain_s, Rule::nonnegative());
+  });
 }
 
 void read_event(YamlMap& m, std::vector<WeatherEvent>& events) {

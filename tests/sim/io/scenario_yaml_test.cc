@@ -266,6 +266,21 @@ TEST_F(ScenarioYaml, MissingRequiredKeys) {
   EXPECT_EQ(t.line, 5);
 }
 
+TEST_F(ScenarioYaml, HeadingCommandsAndAutopilotGains) {
+  const Scenario s = parse(kMinimal +
+                           "controller:\n  commands:\n    - {t_s: 0, heading_deg: 270}\n"
+                           "  autopilot: {heading_gain: 2, rate_gain_s: 0.5}\n");
+  ASSERT_EQ(s.controller.commands.size(), 1u);
+  EXPECT_NEAR(*s.controller.commands[0].heading_rad, deg2rad(-90.0), 1e-12);  // wrapped to (-pi, pi]
+  EXPECT_FALSE(s.controller.commands[0].rudder_rad.has_value());
+  EXPECT_EQ(s.controller.autopilot.heading_gain, 2.0);
+  EXPECT_EQ(s.controller.autopilot.rate_gain_s, 0.5);
+  const Diagnostic both =
+      only_error(kMinimal + "controller:\n  commands:\n    - {t_s: 0, rudder_deg: 5, heading_deg: 10}\n");
+  EXPECT_EQ(both.key, "controller.commands[0].heading_deg");
+  EXPECT_NE(both.rule.find("not both"), std::string::npos);
+}
+
 TEST_F(ScenarioYaml, MalformedYamlReportsTheParserLine) {
   const std::string text = "version: 1\nduration_s: 10\nwind: {speed_kn: 12, from_deg: 270\nseed: 1\n";
   const auto ds = errors(text);
