@@ -8,12 +8,21 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/fast_trig.h"  // Double4
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"  // Double4 in inline code (see fast_trig.h)
+#endif
+
 namespace brisa {
 
-/// atan(x) for |x| <= tan(pi/8) = 0.41421 (Taylor series, Horner in x^2).
-inline double atan_small(double x) {
-  const double z = x * x;
-  double p = 1.0 / 25.0;
+/// atan(x) for |x| <= tan(pi/8) = 0.41421 (Taylor series, Horner in x^2);
+/// T is double or Double4.
+template <class T>
+inline T atan_small(const T& x) {
+  const T z = x * x;
+  T p = T{} + 1.0 / 25.0;
   p = p * -z + 1.0 / 23.0;
   p = p * -z + 1.0 / 21.0;
   p = p * -z + 1.0 / 19.0;
@@ -49,4 +58,25 @@ inline double fast_atan2(double y, double x) {
   return y < 0.0 ? -a : a;
 }
 
+/// fast_atan2 on four lanes, y >= 0 (a foil's angle of attack in 0..pi):
+/// the same reduction and series without branches; 0 where x = y = 0.
+inline Double4 fast_atan2_upper(const Double4& y, const Double4& x) {
+  constexpr double kPi = std::numbers::pi;
+  constexpr double kTanPi8 = 0.41421356237309504880;
+  const Double4 ax = x < 0.0 ? -x : x;
+  const Double4 hi = ax > y ? ax : y;
+  const Double4 lo = ax > y ? y : ax;
+  const auto big = lo > kTanPi8 * hi;  // t = lo/hi > tan(pi/8): (t - 1)/(t + 1) = (lo - hi)/(lo + hi)
+  const Double4 num = big ? lo - hi : lo;
+  const Double4 den = big ? lo + hi : hi;
+  const Double4 t = num / (hi == 0.0 ? 1.0 : den);
+  Double4 a = atan_small(t) + (big ? 0.25 * kPi : 0.0);
+  a = y > ax ? 0.5 * kPi - a : a;
+  return x < 0.0 ? kPi - a : a;
+}
+
 }  // namespace brisa
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif

@@ -138,13 +138,15 @@ inline SinCosOf<T> sincos_reduced_quarter(const T& f, const T& rounded) {
 
 }  // namespace fast_trig_detail
 
-/// sin(x) and cos(x), x in radians; |error| < 1e-15 for |x| <= 1.6e6.
-inline SinCos fast_sincos(double x) {
+/// sin(x) and cos(x), x in radians; |error| < 1e-15 for |x| <= 1.6e6. T is
+/// double or Double4 (four angles at once).
+template <class T>
+inline SinCosOf<T> fast_sincos(const T& x) {
   using namespace fast_trig_detail;
-  const double rounded = x * kTwoOverPi + kRoundMagic;
-  const double n = rounded - kRoundMagic;  // nearest quadrant count
-  const double r = ((x - n * kPio2Hi) - n * kPio2Mid) - n * kPio2Lo;
-  return sincos_reduced<double>(r, rounded);
+  const T rounded = x * kTwoOverPi + kRoundMagic;
+  const T n = rounded - kRoundMagic;  // nearest quadrant count
+  const T r = ((x - n * kPio2Hi) - n * kPio2Mid) - n * kPio2Lo;
+  return sincos_reduced<T>(r, rounded);
 }
 
 /// sin(pi/2 u) and cos(pi/2 u): the angle in quarter turns (|u| < 2^51);

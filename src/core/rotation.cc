@@ -4,27 +4,11 @@
 
 #include "core/fast_trig.h"
 
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"  // Double4 in inline code (see fast_trig.h)
+#endif
+
 namespace brisa {
-
-namespace {
-
-Mat3 rzyx_from(double cphi, double sphi, double cth, double sth, double cpsi, double spsi) {
-  Mat3 r;
-  r << cpsi * cth, -spsi * cphi + cpsi * sth * sphi, spsi * sphi + cpsi * cphi * sth,
-       spsi * cth, cpsi * cphi + sphi * sth * spsi, -cpsi * sphi + sth * spsi * cphi,
-       -sth, cth * sphi, cth * cphi;
-  return r;
-}
-
-Mat3 tzyx_from(double cphi, double sphi, double cth, double sth) {
-  Mat3 t;
-  t << 1.0, sphi * sth / cth, cphi * sth / cth,
-       0.0, cphi, -sphi,
-       0.0, sphi / cth, cphi / cth;
-  return t;
-}
-
-}  // namespace
 
 Mat3 rzyx(double phi, double theta, double psi) {
   return rzyx_from(std::cos(phi), std::sin(phi), std::cos(theta), std::sin(theta), std::cos(psi),
@@ -36,7 +20,8 @@ Mat3 tzyx(double phi, double theta) {
 }
 
 Attitude attitude(double phi, double theta, double psi) {
-  const SinCos a = fast_sincos(phi), b = fast_sincos(theta), c = fast_sincos(psi);
+  const SinCosOf<Double4> t = fast_sincos(Double4{phi, theta, psi, 0.0});
+  const SinCos a{t.sin[0], t.cos[0]}, b{t.sin[1], t.cos[1]}, c{t.sin[2], t.cos[2]};
   return {rzyx_from(a.cos, a.sin, b.cos, b.sin, c.cos, c.sin), tzyx_from(a.cos, a.sin, b.cos, b.sin)};
 }
 

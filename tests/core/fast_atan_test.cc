@@ -29,5 +29,19 @@ TEST(FastAtan, AxesAndQuadrants) {
   EXPECT_EQ(fast_atan2(0.0, 0.0), 0.0);
 }
 
+TEST(FastAtan, FourLanesMatchScalarInTheUpperHalfPlane) {
+  Rng rng(3);
+  for (int i = 0; i < 50000; ++i) {
+    Double4 y, x;
+    for (int j = 0; j < 4; ++j) {
+      y[j] = i % 1000 == 0 ? 0.0 : rng.uniform(0.0, 10.0);
+      x[j] = i % 1000 == 0 && j < 2 ? 0.0 : rng.uniform(-10.0, 10.0);
+    }
+    const Double4 a = fast_atan2_upper(y, x);
+    for (int j = 0; j < 4; ++j) EXPECT_NEAR(a[j], fast_atan2(y[j], x[j]), 1e-15);
+  }
+  EXPECT_EQ(fast_atan2_upper(Double4{}, Double4{})[0], 0.0);
+}
+
 }  // namespace
 }  // namespace brisa

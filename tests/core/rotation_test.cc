@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/units.h"
 
 namespace brisa {
@@ -48,6 +50,13 @@ TEST(Units, WrapPi) {
   EXPECT_NEAR(wrap_pi(3.0 * kPi), kPi, 1e-12);
   EXPECT_NEAR(wrap_pi(-kPi), kPi, 1e-12);
   EXPECT_NEAR(wrap_pi(deg2rad(370.0)), deg2rad(10.0), 1e-12);
+}
+
+TEST(Rotation, EulerRatesMatchTheMatrix) {
+  const double phi = 0.4, theta = -0.3;
+  const Vec3 w(0.2, -0.7, 1.1);
+  const Vec3 r = euler_rates(std::cos(phi), std::sin(phi), std::cos(theta), std::sin(theta), w);
+  EXPECT_TRUE(r.isApprox(tzyx(phi, theta) * w, 1e-15));
 }
 
 }  // namespace

@@ -11,6 +11,10 @@
 #include "sim/physics/hull.h"
 #include "sim/physics/hydrostatics.h"
 
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"  // Double4 in internal functions (see fast_trig.h)
+#endif
+
 namespace brisa {
 
 namespace {
@@ -22,50 +26,87 @@ inline Vec6 wrench(const Vec3& point, const Vec3& force) {
   return t;
 }
 
-inline Vec3 boom_direction(double boom_rad) {
-  const SinCos b = fast_sincos(boom_rad);
-  return {-b.cos, b.sin, 0.0};
-}
+inline double lane_sum(const Double4& v) { return (v[0] + v[1]) + (v[2] + v[3]); }
+
+// Foil lanes: sail, rudder, keel; the fourth carries the current.
+constexpr int kSail = 0, kCurrent = 3;  // lanes 1, 2: rudder, keel
 
 // Sail centre of effort: along the boom from the gooseneck, above the boom
 // (up = -z_b); it rotates with the boom and heels with the boat.
-inline Vec3 sail_ce(const BoatModel& m, const Vec3& boom_dir) {
+inline Vec3 sail_ce(const BoatModel& m, double boom_cos, double boom_sin) {
+  const Vec3 boom_dir(-boom_cos, boom_sin, 0.0);
   return m.boom_pivot + m.sail_ce_along * boom_dir - m.sail_ce_above * Vec3::UnitZ();
 }
 
-double sail_ce_height(const BoatModel& m, const BoatState& s, const Mat3& R) {
-  const Vec3 ce = sail_ce(m, boom_direction(s.boom_rad));
-  return -point_position_n(s, R, ce).z();  // above still water (waves << CE height)
+// Sines and cosines of roll, pitch, yaw and the boom angle, in one pass.
+struct Angles {
+  double cphi, sphi, cth, sth, cpsi, spsi, cboom, sboom;
+};
+inline Angles angles(const BoatState& s) {
+  const SinCosOf<Double4> t = fast_sincos(Double4{s.eta[3], s.eta[4], s.eta[5], s.boom_rad});
+  return {t.cos[0], t.sin[0], t.cos[1], t.sin[1], t.cos[2], t.sin[2], t.cos[3], t.sin[3]};
 }
+
+inline Mat3 rotation(const Angles& a) { return rzyx_from(a.cphi, a.sphi, a.cth, a.sth, a.cpsi, a.spsi); }
 
 }  // namespace
 
 void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, StepCache& c) {
-  const Mat3 R = attitude(s.eta[3], s.eta[4], s.eta[5]).R;
+  const Angles an = angles(s);
+  const Mat3 R = rotation(an);
   c.t0 = s.time_s;
-  c.shear_h0 = std::max(sail_ce_height(m, s, R), WindField::kMinHeight);
+  c.shear_h0 = std::max(point_height(s, R, sail_ce(m, an.cboom, an.sboom)), WindField::kMinHeight);
   c.shear_f0 = w.wind.shear_factor(c.shear_h0);
+  c.shear_slope = c.shear_f0 * w.wind.shear_exponent / c.shear_h0;
   const SinCos r = fast_sincos(s.rudder_rad);  // + = trailing edge to starboard
   c.rudder_cx = -r.cos;
   c.rudder_cy = r.sin;
   c.propeller = wrench(m.propeller_pos, Vec3(m.thrust(s.propeller_level), 0.0, 0.0));
-  c.water_rudder_n = c.water_keel_n = w.current.velocity_n;
-  c.surface = w.waves.n > 0;
-  if (!c.surface) return;
-  for (int i = 0; i < m.n_strips; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    c.p0[k] = point_position_n(s, R, m.strip_pos[k]).head<2>();
+
+  // strips in blocks of four lanes
+  c.strip_blocks = (m.n_strips + 3) / 4;
+  for (int i = 0; i < 4 * c.strip_blocks; ++i) {
+    StepCache::StripBlock& b = c.strips[static_cast<std::size_t>(i / 4)];
+    const int j = i % 4;
+    const bool on = i < m.n_strips;
+    const Vec3 r_b = on ? m.strip_pos[static_cast<std::size_t>(i)] : Vec3::Zero();
+    b.x[j] = r_b.x();
+    b.y[j] = r_b.y();
+    b.z[j] = r_b.z();
+    b.on[j] = on ? 1.0 : 0.0;
   }
-  const auto n = static_cast<std::size_t>(m.n_strips);
-  surface_jets(w.waves, std::span<const Vec2>(c.p0.data(), n), s.time_s,
-               std::span<SurfaceJet>(c.jet.data(), n));
-  // linear (Airy) kinematics at the foil: orbital velocity decays with depth below still water
-  const auto orbital_at = [&](const Vec3& r_b) {
-    const Vec3 p = point_position_n(s, R, r_b);
-    return orbital_velocity_linear(w.waves, p.x(), p.y(), std::max(0.0, p.z()), s.time_s);
-  };
-  c.water_rudder_n += orbital_at(m.rudder_cp);
-  c.water_keel_n += orbital_at(m.keel_cp);
+
+  Vec3 water_rudder = w.current.velocity_n, water_keel = w.current.velocity_n;
+  c.surface = w.waves.n > 0;
+  if (c.surface) {
+    std::array<Vec2, BoatModel::kMaxStrips> p0;
+    std::array<SurfaceJet, BoatModel::kMaxStrips> jet;
+    const auto n = static_cast<std::size_t>(m.n_strips);
+    for (std::size_t k = 0; k < n; ++k) p0[k] = point_position_n(s, R, m.strip_pos[k]).head<2>();
+    surface_jets(w.waves, std::span<const Vec2>(p0.data(), n), s.time_s, std::span<SurfaceJet>(jet.data(), n));
+    for (std::size_t k = 0; k < n; ++k) {
+      StepCache::StripBlock& b = c.strips[k / 4];
+      const std::size_t j = k % 4;
+      b.p0n[j] = p0[k].x();
+      b.p0e[j] = p0[k].y();
+      b.zeta[j] = jet[k].zeta;
+      b.dzeta_dn[j] = jet[k].dzeta_dn;
+      b.dzeta_de[j] = jet[k].dzeta_de;
+      b.dzeta_dt[j] = jet[k].dzeta_dt;
+    }
+    // linear (Airy) kinematics at the foil: orbital velocity decays with depth below still water
+    const auto orbital_at = [&](const Vec3& r_b) {
+      const Vec3 p = point_position_n(s, R, r_b);
+      return orbital_velocity_linear(w.waves, p.x(), p.y(), std::max(0.0, p.z()), s.time_s);
+    };
+    water_rudder += orbital_at(m.rudder_cp);
+    water_keel += orbital_at(m.keel_cp);
+  }
+  const Vec3& wind = w.wind.velocity_ref_n;
+  const Vec3& current = w.current.velocity_n;
+  c.fluid_n = Double4{wind.x(), water_rudder.x(), water_keel.x(), current.x()};
+  c.fluid_e = Double4{wind.y(), water_rudder.y(), water_keel.y(), current.y()};
+  c.fluid_d = Double4{wind.z(), water_rudder.z(), water_keel.z(), current.z()};
 }
 
 void forward(const BoatModel& m, const World& w, const BoatState& s, StepData& d) {
@@ -76,128 +117,171 @@ void forward(const BoatModel& m, const World& w, const BoatState& s, StepData& d
 
 namespace {
 
-// All forces and the derivative into d (see forward()). Inlined into both
-// callers: derivative() passes a local StepData whose unread stores the
-// compiler drops, so the inner RK4 stages pay only for what they use.
+// The state derivative into out and, with kTerms, every force term into *d
+// (see forward()); without, d is unused (the inner RK4 stages). The total
+// wrench is summed in the same order either way, so both give the same bits.
+template <bool kTerms>
 inline __attribute__((always_inline)) void evaluate_forces(const BoatModel& m, const World& w,
                                                            const BoatState& s, const StepCache& c,
-                                                           StepData& d) {
+                                                           StepData* d, StateDerivative& out) {
   const Vec3 v = s.nu.head<3>();
   const Vec3 omega = s.nu.tail<3>();
 
   // kinematics: eta_dot = J(eta) nu (Fossen 2021, Ch. 2)
-  const Attitude att = attitude(s.eta[3], s.eta[4], s.eta[5]);
-  d.R = att.R;
-  d.T = att.T;
-  const Mat3& R = d.R;
+  const Angles an = angles(s);
+  const Mat3 R = rotation(an);
+  if constexpr (kTerms) {
+    d->R = R;
+    d->T = tzyx_from(an.cphi, an.sphi, an.cth, an.sth);
+  }
   const Vec3 down_b = R.row(2).transpose();  // NED z axis in body axes
-  d.eta_dot.head<3>() = R * v;
-  d.eta_dot.tail<3>() = d.T * omega;
+  out.eta_dot.head<3>() = R * v;
+  out.eta_dot.tail<3>() = euler_rates(an.cphi, an.sphi, an.cth, an.sth, omega);
+
+  // fluid velocities in body axes, lanes as StepCache::fluid_*: R^T u
+  const Double4 fluid_x = R(0, 0) * c.fluid_n + R(1, 0) * c.fluid_e + R(2, 0) * c.fluid_d;
+  const Double4 fluid_y = R(0, 1) * c.fluid_n + R(1, 1) * c.fluid_e + R(2, 1) * c.fluid_d;
+  const Double4 fluid_z = R(0, 2) * c.fluid_n + R(1, 2) * c.fluid_e + R(2, 2) * c.fluid_d;
 
   // relative velocity nu_r = nu - nu_c (irrotational current, Fossen 2021, Ch. 10)
-  const Vec3 v_c = R.transpose() * w.current.velocity_n;
-  Vec6 nu_r;  // a local: only values, never d's members, go to out-of-line calls
+  const Vec3 v_c(fluid_x[kCurrent], fluid_y[kCurrent], fluid_z[kCurrent]);
+  Vec6 nu_r;
   nu_r.head<3>() = v - v_c;
   nu_r.tail<3>() = omega;
-  d.nu_r = nu_r;
-
-  // gravity at the CG
-  d.tau.gravity = wrench(m.r_g, m.mass_kg * m.gravity * down_b);
+  if constexpr (kTerms) d->nu_r = nu_r;
 
   // strip buoyancy over the surface (paper Fig. 9): sum_i F_i up at r_i,
   // i.e. force -(sum F_i) down_b and moment -(sum F_i r_i) x down_b
-  double f_sum = 0.0, zeta_sum = 0.0;
-  Vec3 fr_sum = Vec3::Zero();
+  const double r_strip = m.strip_radius_m;
+  const double buoyancy_per_area = m.rho_g_water * m.strip_length_m * r_strip * r_strip;
   const double dt = s.time_s - c.t0;
-  for (int i = 0; i < m.n_strips; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    const Vec3& r = m.strip_pos[k];
-    double depth = s.eta[2] + R.row(2).dot(r);  // strip axis below still water
+  Double4 f_sum{}, frx{}, fry{}, frz{}, zeta_sum{};
+  for (int b = 0; b < c.strip_blocks; ++b) {
+    const StepCache::StripBlock& k = c.strips[static_cast<std::size_t>(b)];
+    Double4 depth = s.eta[2] + (R(2, 0) * k.x + R(2, 1) * k.y + R(2, 2) * k.z);  // axis below still water
     if (c.surface) {
-      const SurfaceJet& j = c.jet[k];
-      const Vec2 dp = s.eta.head<2>() + R.topRows<2>() * r - c.p0[k];
-      const double zeta = j.zeta + j.dzeta_dn * dp.x() + j.dzeta_de * dp.y() + j.dzeta_dt * dt;
+      const Double4 dpn = s.eta[0] + (R(0, 0) * k.x + R(0, 1) * k.y + R(0, 2) * k.z) - k.p0n;
+      const Double4 dpe = s.eta[1] + (R(1, 0) * k.x + R(1, 1) * k.y + R(1, 2) * k.z) - k.p0e;
+      const Double4 zeta = k.zeta + k.dzeta_dn * dpn + k.dzeta_de * dpe + k.dzeta_dt * dt;
       depth += zeta;  // below the local surface
-      zeta_sum += zeta;
+      zeta_sum += k.on * zeta;
     }
-    const double fb = strip_buoyancy(m, depth);
-    d.strip_axis_depth_m[k] = depth;
-    d.strip_force_n[k] = fb;
+    // strip_buoyancy(): rho g (L/N) R^2 A/R^2 at h/R = (R + depth)/R
+    const Double4 fb = k.on * (buoyancy_per_area * area_ratio(m.segment, (r_strip + depth) / r_strip));
+    if constexpr (kTerms) {
+      for (int j = 0; j < 4 && 4 * b + j < m.n_strips; ++j) {
+        d->strip_axis_depth_m[static_cast<std::size_t>(4 * b + j)] = depth[j];
+        d->strip_force_n[static_cast<std::size_t>(4 * b + j)] = fb[j];
+      }
+    }
     f_sum += fb;
-    fr_sum += fb * r;
+    frx += fb * k.x;
+    fry += fb * k.y;
+    frz += fb * k.z;
   }
-  d.tau.buoyancy.head<3>() = -f_sum * down_b;
-  d.tau.buoyancy.tail<3>() = -fr_sum.cross(down_b);
-  d.wave_elevation_m = zeta_sum / m.n_strips;
+  const Vec3 fr_sum(lane_sum(frx), lane_sum(fry), lane_sum(frz));
+  // gravity at the CG and buoyancy together: (m g - sum F_i) down_b, (m g r_g - sum F_i r_i) x down_b
+  const double mg = m.mass_kg * m.gravity;
+  Vec6 tau;
+  tau.head<3>() = (mg - lane_sum(f_sum)) * down_b;
+  tau.tail<3>() = (mg * m.r_g - fr_sum).cross(down_b);
+  if constexpr (kTerms) {
+    d->tau.gravity = wrench(m.r_g, mg * down_b);
+    d->tau.buoyancy.head<3>() = -lane_sum(f_sum) * down_b;
+    d->tau.buoyancy.tail<3>() = -fr_sum.cross(down_b);
+    d->wave_elevation_m = lane_sum(zeta_sum) / m.n_strips;
+  }
 
   // hull hydrodynamics: damping and Coriolis terms (paper Eq. 1)
-  d.tau.hull_damping = hull_damping(m, nu_r);
-  d.tau.rigid_body_coriolis = -rigid_body_coriolis(m, s.nu);
-  if (m.added_mass_coriolis) {
-    d.tau.added_mass_coriolis = -added_mass_coriolis(m, nu_r);
-  } else {
-    d.tau.added_mass_coriolis.setZero();
-  }
+  const Vec6 damping = hull_damping(m, nu_r);
+  const Vec6 rb_coriolis = -rigid_body_coriolis(m, s.nu);
+  const Vec6 a_coriolis = m.added_mass_coriolis ? Vec6(-added_mass_coriolis(m, nu_r)) : Vec6::Zero();
   // steady current seen from the rotating body: nu_c_dot = [-omega x v_c; 0]
   const Vec3 vc_dot = -omega.cross(v_c);
-  d.tau.current_inertia = m.m_a.leftCols<3>() * vc_dot;
-
-  // sail: chord along the boom, span along the mast; wind at the CE height
-  const Vec3 boom_dir = boom_direction(s.boom_rad);
-  d.sail.point = sail_ce(m, boom_dir);
-  {
-    // height above still water, held at the profile floor (as WindField::shear_factor)
-    const double height = std::max(-(s.eta[2] + R.row(2).dot(d.sail.point)), WindField::kMinHeight);
-    const double shear = c.shear_f0 * (1.0 + w.wind.shear_exponent * (height - c.shear_h0) / c.shear_h0);
-    d.wind_at_ce_n = shear * w.wind.velocity_ref_n;
-    const Vec3 flow = R.transpose() * d.wind_at_ce_n - (v + omega.cross(d.sail.point));
-    foil_force(m.sail, boom_dir.x(), boom_dir.y(), flow, d.sail);
-    d.tau.sail = wrench(d.sail.point, d.sail.force);
-    // moment about the mast axis (pointing up, -z_b): + swings the boom to starboard
-    const Vec3 arm = d.sail.point - m.boom_pivot;
-    d.boom_moment_aero = -(arm.x() * d.sail.force.y() - arm.y() * d.sail.force.x());
+  const Vec6 current_inertia = m.m_a.leftCols<3>() * vc_dot;
+  tau += damping + rb_coriolis + a_coriolis + current_inertia + c.propeller;
+  if constexpr (kTerms) {
+    d->tau.hull_damping = damping;
+    d->tau.rigid_body_coriolis = rb_coriolis;
+    d->tau.added_mass_coriolis = a_coriolis;
+    d->tau.current_inertia = current_inertia;
+    d->tau.propeller = c.propeller;  // thrust along the shaft at the propeller
   }
 
-  // rudder and keel: apparent water flow at their CoP (current + orbital motion)
-  d.rudder.point = m.rudder_cp;
-  foil_force(m.rudder, c.rudder_cx, c.rudder_cy,
-             R.transpose() * c.water_rudder_n - (v + omega.cross(m.rudder_cp)), d.rudder);
-  d.tau.rudder = wrench(m.rudder_cp, d.rudder.force);
-  d.keel.point = m.keel_cp;
-  foil_force(m.keel, -1.0, 0.0, R.transpose() * c.water_keel_n - (v + omega.cross(m.keel_cp)), d.keel);
-  d.tau.keel = wrench(m.keel_cp, d.keel.force);
-
-  // propeller thrust along the shaft at the propeller
-  d.tau.propeller = c.propeller;
+  // foils (lanes sail, rudder, keel): apparent flow at the centre of pressure
+  // V_A = V_T - (v + omega x r_cp); the sail's chord along the boom, span along
+  // the mast, wind at the CE height; rudder and keel in current + orbital motion
+  const Vec3 sail_point = sail_ce(m, an.cboom, an.sboom);
+  // height above still water, held at the profile floor (as WindField::shear_factor)
+  const double height = std::max(point_height(s, R, sail_point), WindField::kMinHeight);
+  const double shear = c.shear_f0 + c.shear_slope * (height - c.shear_h0);
+  const Double4 px{sail_point.x(), m.rudder_cp.x(), m.keel_cp.x(), 0.0};
+  const Double4 py{sail_point.y(), m.rudder_cp.y(), m.keel_cp.y(), 0.0};
+  const Double4 pz{sail_point.z(), m.rudder_cp.z(), m.keel_cp.z(), 0.0};
+  const Double4 scale{shear, 1.0, 1.0, 1.0};
+  const Double4 flow_x = scale * fluid_x - (v.x() + (omega.y() * pz - omega.z() * py));
+  const Double4 flow_y = scale * fluid_y - (v.y() + (omega.z() * px - omega.x() * pz));
+  const FoilCoefficients* const coeffs[4] = {&m.sail.coeffs, &m.rudder.coeffs, &m.keel.coeffs, nullptr};
+  const Double4 half_rho_area{m.sail.half_rho_area, m.rudder.half_rho_area, m.keel.half_rho_area, 0.0};
+  const Double4 chord_x{-an.cboom, c.rudder_cx, -1.0, 1.0};
+  const Double4 chord_y{an.sboom, c.rudder_cy, 0.0, 0.0};
+  const FoilLanes f = foil_forces(coeffs, half_rho_area, chord_x, chord_y, flow_x, flow_y);
+  // foil moments r_cp x F with F in the x-y plane
+  const Vec3 foil_force(lane_sum(f.fx), lane_sum(f.fy), 0.0);
+  const Vec3 foil_moment(lane_sum(-pz * f.fy), lane_sum(pz * f.fx), lane_sum(px * f.fy - py * f.fx));
+  tau.head<3>() += foil_force;
+  tau.tail<3>() += foil_moment;
+  if constexpr (kTerms) {
+    FoilData* foil_data[3] = {&d->sail, &d->rudder, &d->keel};
+    const Vec3 point[3] = {sail_point, m.rudder_cp, m.keel_cp};
+    for (int j = 0; j < 3; ++j) {
+      FoilData& o = *foil_data[j];
+      o.point = point[j];
+      o.flow = Vec3(flow_x[j], flow_y[j], 0.0);
+      o.speed_mps = f.speed[j];
+      o.alpha_rad = f.alpha[j];
+      o.cl = f.cl[j];
+      o.cd = f.cd[j];
+      o.force = Vec3(f.fx[j], f.fy[j], 0.0);
+    }
+    d->tau.sail = wrench(sail_point, d->sail.force);
+    d->tau.rudder = wrench(m.rudder_cp, d->rudder.force);
+    d->tau.keel = wrench(m.keel_cp, d->keel.force);
+    d->wind_at_ce_n = shear * w.wind.velocity_ref_n;
+    d->tau.total = tau;
+  }
 
   // (M_RB + M_A) nu_dot = sum of tau
-  const ForceTerms& f = d.tau;
-  d.tau.total = f.gravity + f.buoyancy + f.hull_damping + f.rigid_body_coriolis +
-                f.added_mass_coriolis + f.current_inertia + f.sail + f.rudder + f.keel + f.propeller;
-  d.nu_dot = m.m_inv * d.tau.total;
+  out.nu_dot = m.m_inv * tau;
 
-  // boom hinge: I_b boom_ddot = M_aero + M_gravity - c_b boom_dot, gravity
-  // moment of the boom's weight about the mast axis
+  // boom hinge: I_b boom_ddot = M_aero + M_gravity - c_b boom_dot. The sail's
+  // moment about the mast axis (up, -z_b; + swings the boom to starboard), and
+  // the moment of the boom's weight.
+  const Vec3 arm = sail_point - m.boom_pivot;
+  const double moment_aero = -(arm.x() * f.fy[kSail] - arm.y() * f.fx[kSail]);
   const Vec3 w_b = m.boom_mass * m.gravity * down_b;
-  d.boom_moment_gravity = -m.boom_cg_along * (boom_dir.x() * w_b.y() - boom_dir.y() * w_b.x());
-  d.boom_accel = (d.boom_moment_aero + d.boom_moment_gravity - m.boom_damping * s.boom_rate_radps) /
-                 m.boom_inertia;
+  const double moment_gravity = -m.boom_cg_along * (-an.cboom * w_b.y() - an.sboom * w_b.x());
+  if constexpr (kTerms) {
+    d->boom_moment_aero = moment_aero;
+    d->boom_moment_gravity = moment_gravity;
+  }
+  out.boom_accel = (moment_aero + moment_gravity - m.boom_damping * s.boom_rate_radps) / m.boom_inertia;
 }
 
 }  // namespace
 
 void forward(const BoatModel& m, const World& w, const BoatState& s, const StepCache& c,
              StepData& d) {
-  evaluate_forces(m, w, s, c, d);
+  StateDerivative k;
+  evaluate_forces<true>(m, w, s, c, &d, k);
+  d.eta_dot = k.eta_dot;
+  d.nu_dot = k.nu_dot;
+  d.boom_accel = k.boom_accel;
 }
 
 void derivative(const BoatModel& m, const World& w, const BoatState& s, const StepCache& c,
                 StateDerivative& out) {
-  StepData d;
-  evaluate_forces(m, w, s, c, d);
-  out.eta_dot = d.eta_dot;
-  out.nu_dot = d.nu_dot;
-  out.boom_accel = d.boom_accel;
+  evaluate_forces<false>(m, w, s, c, nullptr, out);
 }
 
 }  // namespace brisa

@@ -5,6 +5,7 @@
 
 #include <array>
 
+#include "core/fast_trig.h"
 #include "sim/fields/waves.h"
 #include "sim/model/boat_model.h"
 #include "sim/state.h"
@@ -19,15 +20,25 @@ namespace brisa {
 /// (p - p0) + zeta_t (t - t0)), the water velocity at the underwater foils
 /// (current + orbital velocity, held), and the wind-shear factor at the
 /// sail's centre of effort (f(h) ~ f(h0) (1 + alpha (h - h0) / h0)). At the
-/// state it was prepared for, every expansion is exact.
+/// state it was prepared for, every expansion is exact. Strips and foils are
+/// laid out in lanes of four (Double4) for the force evaluation.
 struct StepCache {
+  /// Four hull strips: body position, 1 for a strip (0 for padding), and
+  /// with waves the surface jet at the step start.
+  struct StripBlock {
+    Double4 x{}, y{}, z{}, on{};
+    Double4 p0n{}, p0e{};  ///< horizontal NED position at the step start [m]
+    Double4 zeta{}, dzeta_dn{}, dzeta_de{}, dzeta_dt{};
+  };
   bool surface = false;  ///< waves present: jets filled
   double t0 = 0.0;
-  std::array<Vec2, BoatModel::kMaxStrips> p0{};
-  std::array<SurfaceJet, BoatModel::kMaxStrips> jet{};
+  int strip_blocks = 0;
+  std::array<StripBlock, BoatModel::kMaxStrips / 4> strips{};
   double shear_h0 = 1.0, shear_f0 = 1.0;
-  Vec3 water_rudder_n = Vec3::Zero();  ///< current + orbital velocity at the rudder (NED)
-  Vec3 water_keel_n = Vec3::Zero();
+  double shear_slope = 0.0;  ///< f(h0) alpha / h0 [1/m]
+  /// Fluid velocity (NED) per foil lane: wind at the reference height (sail),
+  /// current + orbital velocity at the rudder and at the keel, current.
+  Double4 fluid_n{}, fluid_e{}, fluid_d{};
   double rudder_cx = -1.0, rudder_cy = 0.0;  ///< rudder chord (the angle is fixed over a step)
   Vec6 propeller = Vec6::Zero();             ///< thrust wrench (the level is fixed over a step)
 };

@@ -13,6 +13,11 @@
 #include "sim/model/boat_model.h"
 #include "sim/step_data.h"
 
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"  // Double4 in inline code (see fast_trig.h)
+#endif
+
 namespace brisa {
 
 /// Lift and drag of `foil` in the apparent flow `flow` (fluid velocity
@@ -47,4 +52,41 @@ inline void foil_force(const Foil& foil, double cx, double cy, const Vec3& flow,
   out.force = Vec3(k * (cd * vx - lift * vy), k * (cd * vy + lift * vx), 0.0);
 }
 
+/// Four foils at once, lane j = foil j (an idle lane has k = 0): the same
+/// arithmetic as foil_force. (cx, cy): unit chords; (vx, vy): flows in the
+/// body x-y plane; k: 0.5 rho A of each foil; coeffs: the foils' tables
+/// (nullptr for an idle lane).
+struct FoilLanes {
+  Double4 fx, fy;  ///< force [N]
+  Double4 speed, alpha, cl, cd;
+};
+inline FoilLanes foil_forces(const FoilCoefficients* const coeffs[4], const Double4& k, const Double4& cx,
+                             const Double4& cy, const Double4& vx, const Double4& vy) {
+  FoilLanes out;
+  const Double4 v2 = vx * vx + vy * vy;
+  const auto moving = v2 >= 1e-12;
+  const Double4 cross = cx * vy - cy * vx;
+  const Double4 dot = cx * vx + cy * vy;
+  out.alpha = moving ? fast_atan2_upper(cross < 0.0 ? -cross : cross, dot) : 0.0;
+  for (int j = 0; j < 4; ++j) {
+    double cl = 0.0, cd = 0.0;
+    if (coeffs[j]) coeffs[j]->lookup(out.alpha[j], cl, cd);
+    out.cl[j] = cl;
+    out.cd[j] = cd;
+    out.speed[j] = std::sqrt(v2[j]);
+  }
+  out.cl = moving ? out.cl : 0.0;
+  out.cd = moving ? out.cd : 0.0;
+  out.speed = moving ? out.speed : 0.0;
+  const Double4 ks = k * out.speed;
+  const Double4 lift = cross < 0.0 ? -out.cl : out.cl;
+  out.fx = ks * (out.cd * vx - lift * vy);
+  out.fy = ks * (out.cd * vy + lift * vx);
+  return out;
+}
+
 }  // namespace brisa
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif

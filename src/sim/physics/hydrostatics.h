@@ -6,8 +6,16 @@
 // circular section does at any heel (VRX applies it at the keel point).
 #pragma once
 
+#include <cmath>
+
+#include "core/fast_trig.h"
 #include "core/types.h"
 #include "sim/model/boat_model.h"
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"  // Double4 in inline code (see fast_trig.h)
+#endif
 
 namespace brisa {
 
@@ -22,6 +30,30 @@ inline double strip_buoyancy(const BoatModel& m, double axis_depth_m) {
   return m.rho_g_water * m.strip_length_m * r * r * m.segment.area_ratio((r + axis_depth_m) / r);
 }
 
+/// SegmentAreaTable::area_ratio on four lanes, branch-free: u is clamped to
+/// [0, 1] (NaN to 0), where the cubic Hermite gives the table's end values.
+inline Double4 area_ratio(const SegmentAreaTable& tab, Double4 u) {
+  constexpr int kN = SegmentAreaTable::kN;
+  u = u > 0.0 ? u : 0.0;
+  u = u < 1.0 ? u : 1.0;
+  Double4 t, g0, d0, g1, d1;
+  for (int j = 0; j < 4; ++j) {
+    const double x = std::sqrt(u[j]) * kN;
+    const int i = static_cast<int>(x) < kN ? static_cast<int>(x) : kN - 1;
+    const auto k = static_cast<std::size_t>(i);
+    t[j] = x - i;
+    g0[j] = tab.g[k];
+    d0[j] = tab.dg[k];
+    g1[j] = tab.g[k + 1];
+    d1[j] = tab.dg[k + 1];
+  }
+  const Double4 t2 = t * t, t3 = t2 * t;
+  constexpr double w = 1.0 / kN;
+  // cubic Hermite basis, as SegmentAreaTable::area_ratio
+  return (2 * t3 - 3 * t2 + 1) * g0 + (t3 - 2 * t2 + t) * w * d0 + (-2 * t3 + 3 * t2) * g1 +
+         (t3 - t2) * w * d1;
+}
+
 /// Calm-water equilibrium of the free-floating boat at rest: the body-origin
 /// depth z [m] and roll, pitch [rad] where buoyancy balances weight in
 /// heave, roll and pitch (Newton iterations). Returns (z, phi, theta).
@@ -32,3 +64,7 @@ Vec3 hydrostatic_equilibrium(const BoatModel& m);
 Vec3 hydrostatic_residual(const BoatModel& m, double z, double phi, double theta);
 
 }  // namespace brisa
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif

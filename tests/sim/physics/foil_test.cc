@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/rng.h"
 #include "core/units.h"
 #include "support/eboat.h"
 
@@ -81,6 +82,34 @@ TEST(Foil, ForceIsContinuousThroughNinetyDegrees) {
   foil_force(f, -1.0, 0.0, Vec3(-std::cos(kPi / 2 - e), -std::sin(kPi / 2 - e), 0.0), lo);
   foil_force(f, -1.0, 0.0, Vec3(-std::cos(kPi / 2 + e), -std::sin(kPi / 2 + e), 0.0), hi);
   EXPECT_NEAR((lo.force - hi.force).norm(), 0.0, 1e-4);
+}
+
+TEST(Foil, FourLanesMatchOneFoilAtATime) {
+  // foil_forces (the physics step) against foil_force, over random flows and chords
+  const Foil* foils[3] = {&eboat().sail, &eboat().rudder, &eboat().keel};
+  const FoilCoefficients* coeffs[4] = {&foils[0]->coeffs, &foils[1]->coeffs, &foils[2]->coeffs, nullptr};
+  const Double4 k{foils[0]->half_rho_area, foils[1]->half_rho_area, foils[2]->half_rho_area, 0.0};
+  Rng rng(11);
+  for (int it = 0; it < 2000; ++it) {
+    Double4 cx, cy, vx, vy;
+    for (int j = 0; j < 4; ++j) {
+      const double a = rng.uniform(-kPi, kPi);
+      cx[j] = std::cos(a);
+      cy[j] = std::sin(a);
+      vx[j] = it % 100 == 0 ? 0.0 : rng.uniform(-8.0, 8.0);  // also a still flow
+      vy[j] = it % 100 == 0 ? 0.0 : rng.uniform(-8.0, 8.0);
+    }
+    const FoilLanes f = foil_forces(coeffs, k, cx, cy, vx, vy);
+    for (int j = 0; j < 3; ++j) {
+      FoilData d;
+      foil_force(*foils[j], cx[j], cy[j], Vec3(vx[j], vy[j], 0.0), d);
+      EXPECT_NEAR(f.alpha[j], d.alpha_rad, 1e-14);
+      EXPECT_NEAR(f.fx[j], d.force.x(), 1e-12 * (1.0 + d.force.norm()));
+      EXPECT_NEAR(f.fy[j], d.force.y(), 1e-12 * (1.0 + d.force.norm()));
+    }
+    EXPECT_EQ(f.fx[3], 0.0);  // idle lane
+    EXPECT_EQ(f.fy[3], 0.0);
+  }
 }
 
 }  // namespace

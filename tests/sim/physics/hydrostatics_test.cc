@@ -57,5 +57,22 @@ TEST(Hydrostatics, BowDownProducesAPitchUpMoment) {
   EXPECT_GT(hydrostatic_residual(m, eq[0], eq[1], deg2rad(-3.0))[2], 0.0);
 }
 
+TEST(Hydrostatics, FourLaneAreaMatchesTheTable) {
+  // area_ratio on lanes (the physics step) against SegmentAreaTable::area_ratio, ends included
+  const SegmentAreaTable& t = eboat().segment;
+  for (int i = -20; i <= 1220; ++i) {
+    const double u = i / 1200.0;
+    const Double4 a = area_ratio(t, Double4{u, u * u, 1.0 - u, 0.5 * u});
+    EXPECT_NEAR(a[0], t.area_ratio(u), 1e-15);
+    EXPECT_NEAR(a[1], t.area_ratio(u * u), 1e-15);
+    EXPECT_NEAR(a[2], t.area_ratio(1.0 - u), 1e-15);
+    EXPECT_NEAR(a[3], t.area_ratio(0.5 * u), 1e-15);
+  }
+  EXPECT_EQ(area_ratio(t, Double4{0.0, -1.0, 1.0, 2.0})[0], 0.0);
+  EXPECT_EQ(area_ratio(t, Double4{0.0, -1.0, 1.0, 2.0})[1], 0.0);
+  EXPECT_EQ(area_ratio(t, Double4{0.0, -1.0, 1.0, 2.0})[2], t.area_ratio(1.0));
+  EXPECT_EQ(area_ratio(t, Double4{0.0, -1.0, 1.0, std::nan("")})[3], 0.0);
+}
+
 }  // namespace
 }  // namespace brisa
