@@ -12,6 +12,7 @@ packages=(
   libgeographiclib-dev   # GPS lat/lon
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-dev pybind11-dev python3-numpy python3-pytest   # Python module `brisa` for /usr/bin/python3
+  python3-matplotlib     # figures of `brisa validate` (brisa.plots)
 )
 
 missing=()

@@ -1,5 +1,6 @@
 // Shared pieces of the `brisa` subcommands: exit codes and error output
-// (ARCHITECTURE.md §10: `brisa: error: ...`; 0 ok, 1 runtime, 2 usage, 3 input).
+// (ARCHITECTURE.md §10: `brisa: error: ...`; 0 ok, 1 runtime, 2 usage, 3 input,
+// 4 a validation check failed).
 #pragma once
 
 #include <functional>
@@ -13,7 +14,7 @@ class App;
 
 namespace brisa::cli {
 
-enum ExitCode : int { kOk = 0, kRuntimeFailure = 1, kUsage = 2, kBadInput = 3 };
+enum ExitCode : int { kOk = 0, kRuntimeFailure = 1, kUsage = 2, kBadInput = 3, kChecksFailed = 4 };
 
 /// Prints "brisa: error: <message>" to stderr (one prefix per line).
 void print_error(const std::string& message);
@@ -28,5 +29,6 @@ using Action = std::function<int()>;
 Action add_sim_command(CLI::App& app);
 Action add_check_command(CLI::App& app);
 Action add_bench_command(CLI::App& app);
+Action add_validate_command(CLI::App& app);
 
 }  // namespace brisa::cli

@@ -1,5 +1,5 @@
 // brisa: command-line entry point. One file per subcommand (sim, check,
-// bench); docs/cli.md describes them. Exit codes: cli_common.h.
+// bench, validate); docs/cli.md describes them. Exit codes: cli_common.h.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -16,7 +16,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("brisa ") + BRISA_VERSION);
   app.require_subcommand(1);
   const std::vector<std::pair<const char*, Action>> commands = {
-      {"sim", add_sim_command(app)}, {"check", add_check_command(app)}, {"bench", add_bench_command(app)}};
+      {"sim", add_sim_command(app)},
+      {"check", add_check_command(app)},
+      {"bench", add_bench_command(app)},
+      {"validate", add_validate_command(app)}};
 
   const auto known = [&](const std::string& name) {
     for (const auto& c : commands)
@@ -24,7 +27,7 @@ int main(int argc, char** argv) {
     return false;
   };
   if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
-    print_error(std::string("unknown command '") + argv[1] + "' (commands: sim, check, bench)");
+    print_error(std::string("unknown command '") + argv[1] + "' (commands: sim, check, bench, validate)");
     std::fprintf(stderr, "Run 'brisa --help' for usage.\n");
     return kUsage;
   }
