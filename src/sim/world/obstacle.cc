@@ -1,0 +1,126 @@
+#include "sim/world/obstacle.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace brisa {
+namespace {
+
+bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+
+std::string number(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
+std::string polygon_problem(const std::vector<Vec2>& v) {
+  const int n = static_cast<int>(v.size());
+  if (n < 3) return "shape: polygon has " + std::to_string(n) + " vertices: needs >= 3";
+  for (int i = 0; i < n; ++i)
+    if (!finite(v[i])) return "shape: polygon vertex " + std::to_string(i) + " is not finite";
+  if (!(std::abs(signed_area(v.data(), n)) > 0.0)) return "shape: polygon has zero area";
+  // simple: no two non-adjacent edges meet (O(n^2), once at build)
+  for (int i = 0; i < n; ++i) {
+    const int i1 = (i + 1) % n;
+    if (v[i] == v[i1]) return "shape: polygon vertices " + std::to_string(i) + " and " +
+                              std::to_string(i1) + " coincide";
+    for (int j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
+      Vec2 at;
+      if (segments_intersect(v[i], v[i1], v[j], v[(j + 1) % n], &at))
+        return "shape: polygon edges " + std::to_string(i) + " and " + std::to_string(j) +
+               " cross: must be a simple polygon";
+    }
+  }
+  return {};
+}
+
+struct ShapeProblem {
+  std::string operator()(const Circle& c) const {
+    if (std::isfinite(c.radius_m) && c.radius_m > 0.0) return {};
+    return "shape: circle radius_m = " + number(c.radius_m) + ": must be finite and > 0";
+  }
+  std::string operator()(const Box& b) const {
+    if (std::isfinite(b.half_length_m) && std::isfinite(b.half_width_m) && b.half_length_m > 0.0 &&
+        b.half_width_m > 0.0)
+      return {};
+    return "shape: box half_length_m = " + number(b.half_length_m) + ", half_width_m = " +
+           number(b.half_width_m) + ": must be finite and > 0";
+  }
+  std::string operator()(const Polygon& p) const { return polygon_problem(p.vertices); }
+};
+
+struct MotionProblem {
+  std::string operator()(const Fixed&) const { return {}; }
+  std::string operator()(const ConstantVelocity& c) const {
+    return finite(c.velocity_mps) ? std::string() : "motion: velocity_mps is not finite";
+  }
+  std::string operator()(const WaypointPath& w) const {
+    if (w.points.size() < 2) return "motion: path needs >= 2 points";
+    if (!(std::isfinite(w.speed_mps) && w.speed_mps > 0.0))
+      return "motion: speed_mps = " + number(w.speed_mps) + ": must be finite and > 0";
+    for (std::size_t i = 0; i < w.points.size(); ++i) {
+      if (!finite(w.points[i])) return "motion: path point " + std::to_string(i) + " is not finite";
+      if (i > 0 && w.points[i] == w.points[i - 1])
+        return "motion: path points " + std::to_string(i - 1) + " and " + std::to_string(i) +
+               " coincide";
+    }
+    return {};
+  }
+};
+
+// Position and heading on a path at arc length s along it.
+Pose2 along_path(const WaypointPath& w, const std::vector<double>& cum, double s) {
+  const int n = static_cast<int>(w.points.size());
+  const int legs = static_cast<int>(cum.size()) - 1;
+  const double total = cum.back();
+  if (w.loop) {
+    s = std::fmod(s, total);
+    if (s < 0.0) s += total;
+  } else {
+    s = std::clamp(s, 0.0, total);
+  }
+  // leg k spans [cum[k], cum[k+1]]
+  int k = static_cast<int>(std::upper_bound(cum.begin(), cum.end(), s) - cum.begin()) - 1;
+  k = std::clamp(k, 0, legs - 1);
+  const Vec2& a = w.points[k];
+  const Vec2& b = w.points[(k + 1) % n];
+  const double u = (s - cum[k]) / (cum[k + 1] - cum[k]);
+  const Vec2 p = a + std::clamp(u, 0.0, 1.0) * (b - a);
+  return {p.x(), p.y(), std::atan2(b.y() - a.y(), b.x() - a.x())};
+}
+
+}  // namespace
+
+std::string obstacle_problem(const Obstacle& o) {
+  if (!o.pose.finite()) return "pose: not finite";
+  std::string p = std::visit(ShapeProblem{}, o.shape);
+  if (p.empty()) p = std::visit(MotionProblem{}, o.motion);
+  return p;
+}
+
+std::vector<double> path_lengths(const Motion& m) {
+  const auto* w = std::get_if<WaypointPath>(&m);
+  if (!w || w->points.size() < 2) return {};
+  const std::size_t n = w->points.size(), legs = w->loop ? n : n - 1;
+  std::vector<double> cum(legs + 1, 0.0);
+  for (std::size_t k = 0; k < legs; ++k)
+    cum[k + 1] = cum[k] + (w->points[(k + 1) % n] - w->points[k]).norm();
+  return cum;
+}
+
+Pose2 pose_at(const Obstacle& o, double t_s, const std::vector<double>& path_cumulative_m) {
+  if (const auto* c = std::get_if<ConstantVelocity>(&o.motion)) {
+    const Vec2 p = o.pose.position() + t_s * c->velocity_mps;
+    return {p.x(), p.y(), o.pose.heading_rad};
+  }
+  if (const auto* w = std::get_if<WaypointPath>(&o.motion)) {
+    if (path_cumulative_m.size() < 2 || !(path_cumulative_m.back() > 0.0)) return o.pose;
+    return along_path(*w, path_cumulative_m, w->speed_mps * std::max(t_s, 0.0));
+  }
+  return o.pose;
+}
+
+}  // namespace brisa

@@ -1,0 +1,79 @@
+// Obstacles of the world (world issue; spec §8: buoys, boxes, island;
+// §9.4: the 1.5 m box of Eboat103): a shape in its own local frame, placed
+// by a pose that is static or a pure function of time (docs/world.md).
+// Obstacles are vertical prisms: only their horizontal outline matters to
+// the hull footprint and to the (horizontal) ray scanner.
+#pragma once
+
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/types.h"
+#include "sim/world/geometry.h"
+
+namespace brisa {
+
+/// Buoy: a circle about the local origin.
+struct Circle {
+  double radius_m = 0.5;
+};
+
+/// Box: a rectangle centred on the local origin, length along the local x
+/// axis (the heading), width across.
+struct Box {
+  double half_length_m = 0.75;  ///< Eboat103's box2: 1.5 x 1.5 m (spec §9.4)
+  double half_width_m = 0.75;
+};
+
+/// Island: a simple polygon (concave allowed, no self-crossing, >= 3
+/// vertices, either orientation) in the local frame. With the default
+/// identity pose the vertices are world (north, east) coordinates.
+struct Polygon {
+  std::vector<Vec2> vertices;
+};
+
+using Shape = std::variant<Circle, Box, Polygon>;
+
+/// Does not move: the pose is the obstacle's pose.
+struct Fixed {};
+
+/// Moves at a constant velocity from the obstacle's pose at t = 0; the
+/// heading stays the pose's (set it to atan2(v_east, v_north) for a vessel).
+struct ConstantVelocity {
+  Vec2 velocity_mps = Vec2::Zero();  ///< (north, east) [m/s]
+};
+
+/// Follows waypoints at a constant speed from points[0] at t = 0, heading
+/// along the current leg; loop: back to points[0] and again; else it stops
+/// at the last point (keeping the last leg's heading). The pose's own
+/// position and heading are not used.
+struct WaypointPath {
+  std::vector<Vec2> points;  ///< (north, east) [m], >= 2, no two consecutive equal
+  double speed_mps = 1.0;    ///< > 0
+  bool loop = false;
+};
+
+using Motion = std::variant<Fixed, ConstantVelocity, WaypointPath>;
+
+struct Obstacle {
+  Shape shape;
+  Pose2 pose;             ///< placement of the local frame (at t = 0 when moving)
+  Motion motion;
+  std::string name;       ///< for reports (e.g. "buoy_3"); may be empty
+};
+
+/// Empty when the obstacle is usable, else the first problem found, e.g.
+/// "shape: circle radius_m = -1: must be finite and > 0".
+std::string obstacle_problem(const Obstacle& o);
+
+/// Pose of the obstacle's local frame at time t [s] (pure, no allocation).
+/// For a WaypointPath, cumulative leg lengths make it O(log legs); pass
+/// them from path_lengths() (ObstacleSet does this once).
+Pose2 pose_at(const Obstacle& o, double t_s, const std::vector<double>& path_cumulative_m);
+
+/// Cumulative lengths [m] of the path's legs (0, |p1 - p0|, ...), with the
+/// closing leg when it loops; empty for other motions.
+std::vector<double> path_lengths(const Motion& m);
+
+}  // namespace brisa
