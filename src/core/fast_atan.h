@@ -17,25 +17,19 @@
 
 namespace brisa {
 
-/// atan(x) for |x| <= tan(pi/8) = 0.41421 (Taylor series, Horner in x^2);
-/// T is double or Double4.
+/// atan(x) for |x| <= tan(pi/8) = 0.41421: Taylor series
+/// x sum_k (-z)^k / (2k + 1), z = x^2, k = 0..12, in Estrin's form (a short
+/// dependency chain); T is double or Double4.
 template <class T>
 inline T atan_small(const T& x) {
-  const T z = x * x;
-  T p = T{} + 1.0 / 25.0;
-  p = p * -z + 1.0 / 23.0;
-  p = p * -z + 1.0 / 21.0;
-  p = p * -z + 1.0 / 19.0;
-  p = p * -z + 1.0 / 17.0;
-  p = p * -z + 1.0 / 15.0;
-  p = p * -z + 1.0 / 13.0;
-  p = p * -z + 1.0 / 11.0;
-  p = p * -z + 1.0 / 9.0;
-  p = p * -z + 1.0 / 7.0;
-  p = p * -z + 1.0 / 5.0;
-  p = p * -z + 1.0 / 3.0;
-  p = p * -z + 1.0;
-  return x * p;
+  const T y = -(x * x);  // -z
+  const T y2 = y * y, y4 = y2 * y2, y8 = y4 * y4;
+  const T p01 = 1.0 + y * (1.0 / 3.0), p23 = 1.0 / 5.0 + y * (1.0 / 7.0);
+  const T p45 = 1.0 / 9.0 + y * (1.0 / 11.0), p67 = 1.0 / 13.0 + y * (1.0 / 15.0);
+  const T p89 = 1.0 / 17.0 + y * (1.0 / 19.0), p1011 = 1.0 / 21.0 + y * (1.0 / 23.0);
+  const T lo = (p01 + y2 * p23) + y4 * (p45 + y2 * p67);
+  const T hi = (p89 + y2 * p1011) + y4 * (1.0 / 25.0);
+  return x * (lo + y8 * hi);
 }
 
 /// atan2(y, x) in (-pi, pi]; atan2(0, 0) = 0.

@@ -34,6 +34,8 @@ namespace brisa {
 /// Four doubles in one AVX register (GCC/Clang vector extension; two SSE
 /// registers without AVX). The sine/cosine kernels accept it as well as double.
 using Double4 = double __attribute__((vector_size(4 * sizeof(double))));
+/// Four int32 lanes: table indices of Double4 lanes (__builtin_convertvector truncates).
+using Int4 = std::int32_t __attribute__((vector_size(4 * sizeof(std::int32_t))));
 
 template <class T>
 struct SinCosOf {
@@ -158,6 +160,17 @@ inline SinCosOf<T> fast_sincos_quarter_turns(const T& u) {
   const T rounded = u + kRoundMagic;
   const T n = rounded - kRoundMagic;
   return sincos_reduced_quarter<T>(u - n, rounded);  // u - n is exact (Sterbenz)
+}
+
+/// Square roots of four lanes (IEEE, as std::sqrt per lane).
+inline Double4 sqrt4(const Double4& x) {
+#if defined(__AVX__) && !defined(__clang__)
+  return __builtin_ia32_sqrtpd256(x);
+#else
+  Double4 r;
+  for (int j = 0; j < 4; ++j) r[j] = __builtin_sqrt(x[j]);
+  return r;
+#endif
 }
 
 inline double fast_sin(double x) { return fast_sincos(x).sin; }

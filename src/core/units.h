@@ -18,6 +18,7 @@ constexpr double mps2kn(double mps) { return mps / kKnotToMps; }
 
 /// Wraps an angle to (-pi, pi] [rad].
 inline double wrap_pi(double a) {
+  if (std::abs(a) < kPi) return a;  // what remainder() returns there
   a = std::remainder(a, kTwoPi);  // in [-pi, pi]
   return a <= -kPi ? a + kTwoPi : a;
 }

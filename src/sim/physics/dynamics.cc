@@ -59,21 +59,30 @@ void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, 
   c.shear_f0 = w.wind.shear_factor(c.shear_h0);
   c.shear_slope = c.shear_f0 * w.wind.shear_exponent / c.shear_h0;
   const SinCos r = fast_sincos(s.rudder_rad);  // + = trailing edge to starboard
-  c.rudder_cx = -r.cos;
-  c.rudder_cy = r.sin;
+  c.foil_k = Double4{m.sail.half_rho_area, m.rudder.half_rho_area, m.keel.half_rho_area, 0.0};
+  c.chord_x = Double4{0.0, -r.cos, -1.0, 1.0};
+  c.chord_y = Double4{0.0, r.sin, 0.0, 0.0};
+  c.cp_x = Double4{0.0, m.rudder_cp.x(), m.keel_cp.x(), 0.0};
+  c.cp_y = Double4{0.0, m.rudder_cp.y(), m.keel_cp.y(), 0.0};
+  c.cp_z = Double4{sail_ce(m, 1.0, 0.0).z(), m.rudder_cp.z(), m.keel_cp.z(), 0.0};  // the boom swings level
   c.propeller = wrench(m.propeller_pos, Vec3(m.thrust(s.propeller_level), 0.0, 0.0));
+  c.strip_force_scale = m.rho_g_water * m.strip_length_m * m.strip_radius_m * m.strip_radius_m;
+  c.inv_strip_radius = 1.0 / m.strip_radius_m;
+  c.inv_boom_inertia = 1.0 / m.boom_inertia;
+  c.current = w.current.velocity_n != Vec3::Zero();
 
   // strips in blocks of four lanes
   c.strip_blocks = (m.n_strips + 3) / 4;
-  for (int i = 0; i < 4 * c.strip_blocks; ++i) {
-    StepCache::StripBlock& b = c.strips[static_cast<std::size_t>(i / 4)];
-    const int j = i % 4;
-    const bool on = i < m.n_strips;
-    const Vec3 r_b = on ? m.strip_pos[static_cast<std::size_t>(i)] : Vec3::Zero();
-    b.x[j] = r_b.x();
-    b.y[j] = r_b.y();
-    b.z[j] = r_b.z();
-    b.on[j] = on ? 1.0 : 0.0;
+  for (int i = 0; i < c.strip_blocks; ++i) {
+    StepCache::StripBlock& b = c.strips[static_cast<std::size_t>(i)];
+    b = StepCache::StripBlock{};
+    for (int j = 0; j < 4 && 4 * i + j < m.n_strips; ++j) {
+      const Vec3& r_b = m.strip_pos[static_cast<std::size_t>(4 * i + j)];
+      b.x[j] = r_b.x();
+      b.y[j] = r_b.y();
+      b.z[j] = r_b.z();
+      b.on[j] = 1.0;
+    }
   }
 
   Vec3 water_rudder = w.current.velocity_n, water_keel = w.current.velocity_n;
@@ -152,8 +161,6 @@ inline __attribute__((always_inline)) void evaluate_forces(const BoatModel& m, c
 
   // strip buoyancy over the surface (paper Fig. 9): sum_i F_i up at r_i,
   // i.e. force -(sum F_i) down_b and moment -(sum F_i r_i) x down_b
-  const double r_strip = m.strip_radius_m;
-  const double buoyancy_per_area = m.rho_g_water * m.strip_length_m * r_strip * r_strip;
   const double dt = s.time_s - c.t0;
   Double4 f_sum{}, frx{}, fry{}, frz{}, zeta_sum{};
   for (int b = 0; b < c.strip_blocks; ++b) {
@@ -167,7 +174,8 @@ inline __attribute__((always_inline)) void evaluate_forces(const BoatModel& m, c
       zeta_sum += k.on * zeta;
     }
     // strip_buoyancy(): rho g (L/N) R^2 A/R^2 at h/R = (R + depth)/R
-    const Double4 fb = k.on * (buoyancy_per_area * area_ratio(m.segment, (r_strip + depth) / r_strip));
+    const Double4 u = (m.strip_radius_m + depth) * c.inv_strip_radius;
+    const Double4 fb = k.on * (c.strip_force_scale * area_ratio(m.segment, u));
     if constexpr (kTerms) {
       for (int j = 0; j < 4 && 4 * b + j < m.n_strips; ++j) {
         d->strip_axis_depth_m[static_cast<std::size_t>(4 * b + j)] = depth[j];
@@ -197,8 +205,7 @@ inline __attribute__((always_inline)) void evaluate_forces(const BoatModel& m, c
   const Vec6 rb_coriolis = -rigid_body_coriolis(m, s.nu);
   const Vec6 a_coriolis = m.added_mass_coriolis ? Vec6(-added_mass_coriolis(m, nu_r)) : Vec6::Zero();
   // steady current seen from the rotating body: nu_c_dot = [-omega x v_c; 0]
-  const Vec3 vc_dot = -omega.cross(v_c);
-  const Vec6 current_inertia = m.m_a.leftCols<3>() * vc_dot;
+  const Vec6 current_inertia = c.current ? Vec6(m.m_a.leftCols<3>() * -omega.cross(v_c)) : Vec6::Zero();
   tau += damping + rb_coriolis + a_coriolis + current_inertia + c.propeller;
   if constexpr (kTerms) {
     d->tau.hull_damping = damping;
@@ -215,17 +222,17 @@ inline __attribute__((always_inline)) void evaluate_forces(const BoatModel& m, c
   // height above still water, held at the profile floor (as WindField::shear_factor)
   const double height = std::max(point_height(s, R, sail_point), WindField::kMinHeight);
   const double shear = c.shear_f0 + c.shear_slope * (height - c.shear_h0);
-  const Double4 px{sail_point.x(), m.rudder_cp.x(), m.keel_cp.x(), 0.0};
-  const Double4 py{sail_point.y(), m.rudder_cp.y(), m.keel_cp.y(), 0.0};
-  const Double4 pz{sail_point.z(), m.rudder_cp.z(), m.keel_cp.z(), 0.0};
+  Double4 px = c.cp_x, py = c.cp_y, chord_x = c.chord_x, chord_y = c.chord_y;
+  px[kSail] = sail_point.x();
+  py[kSail] = sail_point.y();
+  chord_x[kSail] = -an.cboom;
+  chord_y[kSail] = an.sboom;
+  const Double4& pz = c.cp_z;
   const Double4 scale{shear, 1.0, 1.0, 1.0};
   const Double4 flow_x = scale * fluid_x - (v.x() + (omega.y() * pz - omega.z() * py));
   const Double4 flow_y = scale * fluid_y - (v.y() + (omega.z() * px - omega.x() * pz));
-  const FoilCoefficients* const coeffs[4] = {&m.sail.coeffs, &m.rudder.coeffs, &m.keel.coeffs, nullptr};
-  const Double4 half_rho_area{m.sail.half_rho_area, m.rudder.half_rho_area, m.keel.half_rho_area, 0.0};
-  const Double4 chord_x{-an.cboom, c.rudder_cx, -1.0, 1.0};
-  const Double4 chord_y{an.sboom, c.rudder_cy, 0.0, 0.0};
-  const FoilLanes f = foil_forces(coeffs, half_rho_area, chord_x, chord_y, flow_x, flow_y);
+  const FoilCoefficients* const coeffs[4] = {&m.sail.coeffs, &m.rudder.coeffs, &m.keel.coeffs, &m.keel.coeffs};
+  const FoilLanes f = foil_forces(coeffs, c.foil_k, chord_x, chord_y, flow_x, flow_y);
   // foil moments r_cp x F with F in the x-y plane
   const Vec3 foil_force(lane_sum(f.fx), lane_sum(f.fy), 0.0);
   const Vec3 foil_moment(lane_sum(-pz * f.fy), lane_sum(pz * f.fx), lane_sum(px * f.fy - py * f.fx));
@@ -265,7 +272,7 @@ inline __attribute__((always_inline)) void evaluate_forces(const BoatModel& m, c
     d->boom_moment_aero = moment_aero;
     d->boom_moment_gravity = moment_gravity;
   }
-  out.boom_accel = (moment_aero + moment_gravity - m.boom_damping * s.boom_rate_radps) / m.boom_inertia;
+  out.boom_accel = (moment_aero + moment_gravity - m.boom_damping * s.boom_rate_radps) * c.inv_boom_inertia;
 }
 
 }  // namespace

@@ -24,23 +24,28 @@ namespace brisa {
 /// laid out in lanes of four (Double4) for the force evaluation.
 struct StepCache {
   /// Four hull strips: body position, 1 for a strip (0 for padding), and
-  /// with waves the surface jet at the step start.
+  /// the surface jet at the step start (zero in calm water).
   struct StripBlock {
-    Double4 x{}, y{}, z{}, on{};
-    Double4 p0n{}, p0e{};  ///< horizontal NED position at the step start [m]
-    Double4 zeta{}, dzeta_dn{}, dzeta_de{}, dzeta_dt{};
+    Double4 x, y, z, on;
+    Double4 p0n, p0e;  ///< horizontal NED position at the step start [m]
+    Double4 zeta, dzeta_dn, dzeta_de, dzeta_dt;
   };
-  bool surface = false;  ///< waves present: jets filled
+  bool surface = false;  ///< waves present
   double t0 = 0.0;
   int strip_blocks = 0;
-  std::array<StripBlock, BoatModel::kMaxStrips / 4> strips{};
+  std::array<StripBlock, BoatModel::kMaxStrips / 4> strips;  ///< the first strip_blocks are set
   double shear_h0 = 1.0, shear_f0 = 1.0;
   double shear_slope = 0.0;  ///< f(h0) alpha / h0 [1/m]
   /// Fluid velocity (NED) per foil lane: wind at the reference height (sail),
   /// current + orbital velocity at the rudder and at the keel, current.
   Double4 fluid_n{}, fluid_e{}, fluid_d{};
-  double rudder_cx = -1.0, rudder_cy = 0.0;  ///< rudder chord (the angle is fixed over a step)
-  Vec6 propeller = Vec6::Zero();             ///< thrust wrench (the level is fixed over a step)
+  bool current = false;  ///< a current (else nu_r = nu and nu_c_dot = 0)
+  /// Foil lanes (sail, rudder, keel, idle): 0.5 rho A (0: idle), chord, centre
+  /// of pressure; the sail's chord and x, y follow the boom (set per stage).
+  Double4 foil_k{}, chord_x{}, chord_y{}, cp_x{}, cp_y{}, cp_z{};
+  Vec6 propeller = Vec6::Zero();  ///< thrust wrench (the level is fixed over a step)
+  double strip_force_scale = 0.0;  ///< rho g (L/N) R^2 [N]
+  double inv_strip_radius = 0.0, inv_boom_inertia = 0.0;
 };
 
 /// Fills the cache for state s.

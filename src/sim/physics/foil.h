@@ -52,10 +52,10 @@ inline void foil_force(const Foil& foil, double cx, double cy, const Vec3& flow,
   out.force = Vec3(k * (cd * vx - lift * vy), k * (cd * vy + lift * vx), 0.0);
 }
 
-/// Four foils at once, lane j = foil j (an idle lane has k = 0): the same
-/// arithmetic as foil_force. (cx, cy): unit chords; (vx, vy): flows in the
-/// body x-y plane; k: 0.5 rho A of each foil; coeffs: the foils' tables
-/// (nullptr for an idle lane).
+/// Four foils at once, lane j = foil j: the same arithmetic as foil_force
+/// (an idle lane has k = 0 and any table). (cx, cy): unit chords; (vx, vy):
+/// flows in the body x-y plane; k: 0.5 rho A of each foil; coeffs: the
+/// foils' tables.
 struct FoilLanes {
   Double4 fx, fy;  ///< force [N]
   Double4 speed, alpha, cl, cd;
@@ -68,16 +68,24 @@ inline FoilLanes foil_forces(const FoilCoefficients* const coeffs[4], const Doub
   const Double4 cross = cx * vy - cy * vx;
   const Double4 dot = cx * vx + cy * vy;
   out.alpha = moving ? fast_atan2_upper(cross < 0.0 ? -cross : cross, dot) : 0.0;
+  // FoilCoefficients::lookup on each lane
+  constexpr int kN = FoilCoefficients::kN;
+  Double4 x = out.alpha * (180.0 / 3.14159265358979323846);
+  x = x > 0.0 ? (x < 180.0 ? x : 180.0) : 0.0;
+  Int4 i = __builtin_convertvector(x, Int4);
+  i = i > kN - 2 ? kN - 2 : i;
+  const Double4 f = x - __builtin_convertvector(i, Double4);
+  Double4 cl0, cl1, cd0, cd1;
   for (int j = 0; j < 4; ++j) {
-    double cl = 0.0, cd = 0.0;
-    if (coeffs[j]) coeffs[j]->lookup(out.alpha[j], cl, cd);
-    out.cl[j] = cl;
-    out.cd[j] = cd;
-    out.speed[j] = std::sqrt(v2[j]);
+    const auto n = static_cast<std::size_t>(i[j]);
+    cl0[j] = coeffs[j]->cl[n];
+    cl1[j] = coeffs[j]->cl[n + 1];
+    cd0[j] = coeffs[j]->cd[n];
+    cd1[j] = coeffs[j]->cd[n + 1];
   }
-  out.cl = moving ? out.cl : 0.0;
-  out.cd = moving ? out.cd : 0.0;
-  out.speed = moving ? out.speed : 0.0;
+  out.cl = moving ? cl0 + f * (cl1 - cl0) : 0.0;
+  out.cd = moving ? cd0 + f * (cd1 - cd0) : 0.0;
+  out.speed = moving ? sqrt4(v2) : 0.0;
   const Double4 ks = k * out.speed;
   const Double4 lift = cross < 0.0 ? -out.cl : out.cl;
   out.fx = ks * (out.cd * vx - lift * vy);

@@ -8,7 +8,7 @@ namespace brisa {
 
 /// -D(nu_r) nu_r with D = diag(d_lin + d_quad |nu_r|) (VRX / Yara hull
 /// model, spec §2.2), surge term scaled by the astern factor when u_r < 0.
-inline Vec6 hull_damping(const BoatModel& m, const Vec6& nu_r) {
+[[gnu::always_inline]] inline Vec6 hull_damping(const BoatModel& m, const Vec6& nu_r) {
   Vec6 tau = -(m.d_lin + m.d_quad.cwiseProduct(nu_r.cwiseAbs())).cwiseProduct(nu_r);
   if (nu_r[0] < 0.0) tau[0] *= m.astern_surge_factor;
   return tau;
@@ -17,7 +17,7 @@ inline Vec6 hull_damping(const BoatModel& m, const Vec6& nu_r) {
 /// C_RB(nu) nu about a body origin offset from the CG, linear-velocity-
 /// independent form (Fossen 2021, Ch. 3):
 /// [m w x v + m w x (w x r_g);  m r_g x (w x v) + w x (I_o w)].
-inline Vec6 rigid_body_coriolis(const BoatModel& m, const Vec6& nu) {
+[[gnu::always_inline]] inline Vec6 rigid_body_coriolis(const BoatModel& m, const Vec6& nu) {
   const Vec3 v = nu.head<3>();
   const Vec3 w = nu.tail<3>();
   const Vec3 wv = w.cross(v);
@@ -29,7 +29,7 @@ inline Vec6 rigid_body_coriolis(const BoatModel& m, const Vec6& nu) {
 
 /// C_A(nu_r) nu_r for a symmetric added-mass matrix (Fossen 2021, Ch. 6):
 /// with [a; b] = M_A nu_r:  [w_r x a;  v_r x a + w_r x b].
-inline Vec6 added_mass_coriolis(const BoatModel& m, const Vec6& nu_r) {
+[[gnu::always_inline]] inline Vec6 added_mass_coriolis(const BoatModel& m, const Vec6& nu_r) {
   const Vec6 ab = m.m_a * nu_r;
   const Vec3 a = ab.head<3>(), b = ab.tail<3>();
   const Vec3 v = nu_r.head<3>(), w = nu_r.tail<3>();

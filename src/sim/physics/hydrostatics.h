@@ -36,12 +36,13 @@ inline Double4 area_ratio(const SegmentAreaTable& tab, Double4 u) {
   constexpr int kN = SegmentAreaTable::kN;
   u = u > 0.0 ? u : 0.0;
   u = u < 1.0 ? u : 1.0;
-  Double4 t, g0, d0, g1, d1;
+  const Double4 x = sqrt4(u) * kN;
+  Int4 i = __builtin_convertvector(x, Int4);
+  i = i < kN ? i : kN - 1;
+  const Double4 t = x - __builtin_convertvector(i, Double4);
+  Double4 g0, d0, g1, d1;
   for (int j = 0; j < 4; ++j) {
-    const double x = std::sqrt(u[j]) * kN;
-    const int i = static_cast<int>(x) < kN ? static_cast<int>(x) : kN - 1;
-    const auto k = static_cast<std::size_t>(i);
-    t[j] = x - i;
+    const auto k = static_cast<std::size_t>(i[j]);
     g0[j] = tab.g[k];
     d0[j] = tab.dg[k];
     g1[j] = tab.g[k + 1];

@@ -87,7 +87,7 @@ TEST(Foil, ForceIsContinuousThroughNinetyDegrees) {
 TEST(Foil, FourLanesMatchOneFoilAtATime) {
   // foil_forces (the physics step) against foil_force, over random flows and chords
   const Foil* foils[3] = {&eboat().sail, &eboat().rudder, &eboat().keel};
-  const FoilCoefficients* coeffs[4] = {&foils[0]->coeffs, &foils[1]->coeffs, &foils[2]->coeffs, nullptr};
+  const FoilCoefficients* coeffs[4] = {&foils[0]->coeffs, &foils[1]->coeffs, &foils[2]->coeffs, &foils[2]->coeffs};
   const Double4 k{foils[0]->half_rho_area, foils[1]->half_rho_area, foils[2]->half_rho_area, 0.0};
   Rng rng(11);
   for (int it = 0; it < 2000; ++it) {
