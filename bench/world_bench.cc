@@ -31,7 +31,7 @@ ObstacleSet buoy_field(int n, double side_m, std::uint64_t seed) {
 
 void run_collisions(benchmark::State& state, const ObstacleSet& set, double side_m) {
   const CollisionChecker checker;
-  const double psi = 0.7;
+  const double psi = 0.7, dn = 0.04 * std::cos(psi), de = 0.04 * std::sin(psi);  // 4 m/s x 0.01 s
   Pose2 p{0.0, 0.0, psi};
   double t = 0.0;
   long contacts = 0;
@@ -39,8 +39,8 @@ void run_collisions(benchmark::State& state, const ObstacleSet& set, double side
     const CollisionResult r = checker.check(set, p, t);
     contacts += r.collided;
     benchmark::DoNotOptimize(r);
-    p.north_m += 0.04 * std::cos(psi);  // 4 m/s x 0.01 s, through the field and round again
-    p.east_m += 0.04 * std::sin(psi);
+    p.north_m += dn;  // through the field and round again
+    p.east_m += de;
     if (p.north_m > side_m || p.east_m > side_m) p.north_m = p.east_m * 0.37, p.east_m = 0.0;
     t += 0.01;
   }
