@@ -399,6 +399,21 @@ Vec3 orbital_velocity_linear(const WaveField& w, double north, double east, doub
   return velocity_at(c, p, invert(c, p, 0), !inverts(c, 0), std::max(depth_m, 0.0));
 }
 
+void orbital_velocities_linear(const WaveField& w, std::span<const Vec3> points, double t, std::span<Vec3> out) {
+  const std::size_t count = std::min(points.size(), out.size());
+  Components c;
+  prepare<true, false>(&w, t, &c, nullptr, 0.0, 0.0);
+  for (std::size_t k = 0; k < count; ++k) {
+    if (c.n4 == 0) {
+      out[k] = Vec3::Zero();
+      continue;
+    }
+    PointPhases p;
+    point_phases(&c, points[k].x(), points[k].y(), &p);
+    out[k] = velocity_at(c, p, invert(c, p, 0), !inverts(c, 0), std::max(points[k].z(), 0.0));
+  }
+}
+
 Vec3 orbital_velocity_at(const WaveField& w, double north, double east, double down_m, double t) {
   Components c;
   PointPhases p;

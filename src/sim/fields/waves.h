@@ -100,6 +100,10 @@ Vec3 orbital_velocity(const WaveField& w, double north, double east, double dept
 /// O(sum q a k). Used for the underwater foils in the physics step.
 Vec3 orbital_velocity_linear(const WaveField& w, double north, double east, double depth_m, double t);
 
+/// orbital_velocity_linear at several NED points (north, east, depth) at one
+/// time, sharing the per-time setup: the same bits as single calls.
+void orbital_velocities_linear(const WaveField& w, std::span<const Vec3> points, double t, std::span<Vec3> out);
+
 /// orbital_velocity at the NED point (north, east, down): the depth below the
 /// local surface is down + zeta(north, east) (clamped >= 0). One inversion
 /// serves both, so this is cheaper than elevation() + orbital_velocity().

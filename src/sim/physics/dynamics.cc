@@ -104,12 +104,11 @@ void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, 
       b.dzeta_dt[j] = jet[k].dzeta_dt;
     }
     // linear (Airy) kinematics at the foil: orbital velocity decays with depth below still water
-    const auto orbital_at = [&](const Vec3& r_b) {
-      const Vec3 p = point_position_n(s, R, r_b);
-      return orbital_velocity_linear(w.waves, p.x(), p.y(), std::max(0.0, p.z()), s.time_s);
-    };
-    water_rudder += orbital_at(m.rudder_cp);
-    water_keel += orbital_at(m.keel_cp);
+    const Vec3 foils[2] = {point_position_n(s, R, m.rudder_cp), point_position_n(s, R, m.keel_cp)};
+    Vec3 orbital[2];
+    orbital_velocities_linear(w.waves, foils, s.time_s, orbital);
+    water_rudder += orbital[0];
+    water_keel += orbital[1];
   }
   const Vec3& wind = w.wind.velocity_ref_n;
   const Vec3& current = w.current.velocity_n;

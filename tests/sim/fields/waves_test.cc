@@ -536,6 +536,21 @@ TEST(WaveOrbital, LinearVariantEqualsInvertedOneWithoutSteepness) {
   EXPECT_GT(a.norm(), 0.0);
 }
 
+TEST(WaveOrbital, BatchedLinearVariantGivesTheSingleCallBits) {
+  WaveSpectrumParams p;
+  p.significant_height_m = 0.3;
+  p.peak_period_s = 3.0;
+  p.components = 11;  // a partial last block
+  const WaveField w = make_wave_field(p);
+  const Vec3 points[3] = {Vec3(1.0, 2.0, 0.4), Vec3(-3.0, 0.5, 0.0), Vec3(0.2, -7.0, -0.3)};
+  Vec3 out[3];
+  orbital_velocities_linear(w, points, 4.2, out);
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 one = orbital_velocity_linear(w, points[k].x(), points[k].y(), points[k].z(), 4.2);
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(out[k][i], one[i]);
+  }
+}
+
 TEST(WaveOrbital, LinearVariantStaysCloseWithSteepness) {
   WaveSpectrumParams p;
   p.significant_height_m = 0.3;
