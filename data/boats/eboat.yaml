@@ -231,6 +231,19 @@ propeller:
   # 24.0192 N per forward level, reverse x0.4 (spec §6.4 table)
   thrust_n: [-48.04, -38.43, -28.82, -19.22, -9.61, 0.0, 24.02, 48.04, 72.06, 96.08, 120.10]
 
+# Air drag of the hull topsides, mast and rigging (docs/boat.md "Windage").
+# Areas from the mesh extents (spec §1.6): freeboard 0.47 m (hull top 0.56 m
+# above the body origin, which floats 0.094 m deep), beam 0.96 m, length
+# 2.50 m, with section fill factors 0.7 (frontal) and 0.8 (lateral); mast
+# 3.77 m tall, 0.05 m diameter assumed (not in the spec): 0.19 m^2 both ways.
+# c = 0.8: bluff hull-and-rig value (Fossen 2021 §10.1 gives c_x 0.5-0.9 for
+# ships). Centre: area-weighted centroid of hull topsides and mast.
+windage:
+  frontal_area_m2: 0.51       # 0.96 * 0.47 * 0.7 + 0.19
+  lateral_area_m2: 1.13       # 2.50 * 0.47 * 0.8 + 0.19
+  drag_coefficient: 0.8
+  centre_m: [0.09, 0.0, -0.68]  # FRD: 0.59 m above the waterline
+
 sensors:
   wind_sensor_m: [0.757113, 0.0, -3.822575]   # wind vane pivot at the masthead (spec §1.7)
   wind_rate_hz: 1.0                # Yara WindSensorPlugin 1 Hz (spec §6.6)

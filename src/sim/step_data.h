@@ -33,6 +33,7 @@ struct ForceTerms {
   Vec6 rudder = Vec6::Zero();
   Vec6 keel = Vec6::Zero();
   Vec6 propeller = Vec6::Zero();
+  Vec6 windage = Vec6::Zero();          ///< air drag of hull and rig
   Vec6 total = Vec6::Zero();
 };
 

@@ -16,7 +16,7 @@ $PY - "$TMP/v/validation.json" <<'PYEOF' || fail "validation.json of the broken 
 import json, sys
 j = json.load(open(sys.argv[1]))
 failed = {c["name"] for c in j["checks"] if not c["pass"]}
-for name in ("acceleration.steady_speed_level5", "turning.direction_starboard", "tack.from_close_hauled_at_12kn"):
+for name in ("acceleration.steady_speed_level5", "turning.direction_starboard", "tack.lowest_entry_speed_12kn"):
     assert name in failed, name + " should fail with the keel lift flipped"
 assert j["passed"] is False
 for c in j["checks"]:

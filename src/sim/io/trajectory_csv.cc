@@ -30,6 +30,7 @@ constexpr ForceColumn kForceColumns[] = {
     {"rudder", &ForceTerms::rudder},
     {"keel", &ForceTerms::keel},
     {"propeller", &ForceTerms::propeller},
+    {"windage", &ForceTerms::windage},
     {"total", &ForceTerms::total},
 };
 constexpr const char* kForceAxes[] = {"_X_n", "_Y_n", "_Z_n", "_K_nm", "_M_nm", "_N_nm"};

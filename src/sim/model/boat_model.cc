@@ -153,6 +153,10 @@ BoatModel compile_boat_model(const BoatParams& p, const std::string& file) {
   m.sail_ce_above = p.sail.ce_above_boom_m;
   m.rudder_cp = p.rudder.cp_m;
   m.keel_cp = p.keel.cp_m;
+  const double half_rho_c = 0.5 * p.sail.foil.fluid_density_kgm3 * p.windage.drag_coefficient;
+  m.windage_x = half_rho_c * p.windage.frontal_area_m2;
+  m.windage_y = half_rho_c * p.windage.lateral_area_m2;
+  m.windage_point = p.windage.centre_m;
 
   m.boom_inertia = p.boom.inertia_kgm2;
   m.boom_damping = p.boom.damping_nms;

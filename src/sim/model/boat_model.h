@@ -96,6 +96,9 @@ struct BoatModel {
   double sail_ce_along = 0.0, sail_ce_above = 0.0;
   Vec3 rudder_cp = Vec3::Zero();
   Vec3 keel_cp = Vec3::Zero();
+  // windage (WindageParams): 1/2 rho c A per body axis [kg/m], at windage_point
+  double windage_x = 0.0, windage_y = 0.0;
+  Vec3 windage_point = Vec3::Zero();
 
   // actuators
   double boom_inertia = 1.0, boom_damping = 0.0, boom_mass = 0.0, boom_cg_along = 0.0;

@@ -177,6 +177,23 @@ template <class V> void visit(V& v, PropellerParams& p) {
   v("thrust_n", p.thrust_n);
 }
 
+/// Air drag of the hull topsides, mast and rigging ("windage"), per body
+/// axis: X = 1/2 rho c A_F |V| V_x, Y = 1/2 rho c A_L |V| V_y in the apparent
+/// wind V at the centre of windage (Fossen 2021 §10.1, wind forces with
+/// C_X = c cos(gamma), C_Y = c sin(gamma)); air density from the sail foil.
+struct WindageParams {
+  double frontal_area_m2 = 0.0;   ///< A_F, projected on the body y-z plane
+  double lateral_area_m2 = 0.0;   ///< A_L, projected on the body x-z plane
+  double drag_coefficient = 0.0;  ///< c
+  Vec3 centre_m = Vec3::Zero();   ///< centre of windage
+};
+template <class V> void visit(V& v, WindageParams& p) {
+  v("frontal_area_m2", p.frontal_area_m2, Rule::nonnegative());
+  v("lateral_area_m2", p.lateral_area_m2, Rule::nonnegative());
+  v("drag_coefficient", p.drag_coefficient, Rule::range(0.0, 3.0));
+  v("centre_m", p.centre_m);
+}
+
 /// Sensor mounts and noise (docs/sensors.md). Rates in Hz; noise is the
 /// standard deviation of zero-mean Gaussian noise, drawn from the state RNG.
 struct SensorParams {
@@ -227,6 +244,7 @@ struct BoatParams {
   RudderParams rudder;
   KeelParams keel;
   PropellerParams propeller;
+  WindageParams windage;
   SensorParams sensors;
 };
 template <class V> void visit(V& v, BoatParams& p) {
@@ -239,6 +257,7 @@ template <class V> void visit(V& v, BoatParams& p) {
   v("rudder", p.rudder);
   v("keel", p.keel);
   v("propeller", p.propeller);
+  v("windage", p.windage);
   v("sensors", p.sensors);
 }
 

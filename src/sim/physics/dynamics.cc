@@ -58,6 +58,7 @@ void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, 
   c.shear_h0 = std::max(point_height(s, R, sail_ce(m, an.cboom, an.sboom)), WindField::kMinHeight);
   c.shear_f0 = w.wind.shear_factor(c.shear_h0);
   c.shear_slope = c.shear_f0 * w.wind.shear_exponent / c.shear_h0;
+  c.windage_shear = w.wind.shear_factor(std::max(point_height(s, R, m.windage_point), WindField::kMinHeight));
   const SinCos r = fast_sincos(s.rudder_rad);  // + = trailing edge to starboard
   c.foil_k = Double4{m.sail.half_rho_area, m.rudder.half_rho_area, m.keel.half_rho_area, 0.0};
   c.chord_x = Double4{0.0, -r.cos, -1.0, 1.0};
@@ -237,6 +238,16 @@ inline __attribute__((always_inline)) void evaluate_forces(const BoatModel& m, c
   const Vec3 foil_moment(lane_sum(-pz * f.fy), lane_sum(pz * f.fx), lane_sum(px * f.fy - py * f.fx));
   tau.head<3>() += foil_force;
   tau.tail<3>() += foil_moment;
+
+  // windage: X = 1/2 rho c A_F |V| V_x, Y = 1/2 rho c A_L |V| V_y at the centre
+  // of windage, V = apparent wind in the deck plane (Fossen 2021 §10.1)
+  const Vec3& rw = m.windage_point;
+  const double wx = c.windage_shear * fluid_x[kSail] - (v.x() + (omega.y() * rw.z() - omega.z() * rw.y()));
+  const double wy = c.windage_shear * fluid_y[kSail] - (v.y() + (omega.z() * rw.x() - omega.x() * rw.z()));
+  const double wspeed = std::sqrt(wx * wx + wy * wy);
+  const Vec3 windage_force(m.windage_x * wspeed * wx, m.windage_y * wspeed * wy, 0.0);
+  tau.head<3>() += windage_force;
+  tau.tail<3>() += rw.cross(windage_force);
   if constexpr (kTerms) {
     FoilData* foil_data[3] = {&d->sail, &d->rudder, &d->keel};
     const Vec3 point[3] = {sail_point, m.rudder_cp, m.keel_cp};
@@ -253,6 +264,7 @@ inline __attribute__((always_inline)) void evaluate_forces(const BoatModel& m, c
     d->tau.sail = wrench(sail_point, d->sail.force);
     d->tau.rudder = wrench(m.rudder_cp, d->rudder.force);
     d->tau.keel = wrench(m.keel_cp, d->keel.force);
+    d->tau.windage = wrench(rw, windage_force);
     d->wind_at_ce_n = shear * w.wind.velocity_ref_n;
     d->tau.total = tau;
   }

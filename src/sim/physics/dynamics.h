@@ -46,6 +46,7 @@ struct StepCache {
   Vec6 propeller = Vec6::Zero();  ///< thrust wrench (the level is fixed over a step)
   double strip_force_scale = 0.0;  ///< rho g (L/N) R^2 [N]
   double inv_strip_radius = 0.0, inv_boom_inertia = 0.0;
+  double windage_shear = 1.0;      ///< wind profile factor at the centre of windage
 };
 
 /// Fills the cache for state s.

@@ -29,8 +29,10 @@ TEST(CurrentField, ToEastCarriesAFloatingBoatEast) {
   World w;
   w.current.set_to(0.5, deg2rad(90.0));  // oceanographic: goes TO the east
   EXPECT_NEAR(w.current.velocity_n.y(), 0.5, 1e-12);
-  Simulator sim(testing::eboat(), w);
-  sim.reset(initial_state(testing::eboat(), {}, 0));
+  BoatModel m = testing::eboat();
+  m.windage_x = m.windage_y = 0.0;  // still air would hold it back (windage)
+  Simulator sim(m, w);
+  sim.reset(initial_state(m, {}, 0));
   for (int i = 0; i < 6000; ++i) sim.step({});
   const Vec3 ground = sim.data().eta_dot.head<3>();
   EXPECT_NEAR(ground.y(), 0.5, 0.02);  // drifts with the water

@@ -73,6 +73,7 @@ propeller:
   position_m: [-1.2, 0, 0.2]
   max_level: 1
   thrust_n: [-9.6, 0, 24.02]
+windage: {frontal_area_m2: 0.3, lateral_area_m2: 0.6, drag_coefficient: 0.8, centre_m: [0, 0, -0.5]}
 sensors:
   wind_sensor_m: [0, 0, -2]
   wind_rate_hz: 10

@@ -46,7 +46,7 @@ TEST(Dynamics, TotalIsTheSumOfTheTerms) {
   forward(eboat(), w, s, d);
   const ForceTerms& f = d.tau;
   const Vec6 sum = f.gravity + f.buoyancy + f.hull_damping + f.rigid_body_coriolis + f.added_mass_coriolis +
-                   f.current_inertia + f.sail + f.rudder + f.keel + f.propeller;
+                   f.current_inertia + f.sail + f.rudder + f.keel + f.propeller + f.windage;
   EXPECT_TRUE(f.total.isApprox(sum, 1e-12));
   EXPECT_TRUE(((eboat().m_rb + eboat().m_a) * d.nu_dot).isApprox(f.total, 1e-9));
   EXPECT_NEAR(f.propeller[0], eboat().thrust(2), 1e-12);

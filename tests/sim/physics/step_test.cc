@@ -88,6 +88,7 @@ TEST(Step, FreeRigidBodyConservesKineticEnergy) {
   m.d_lin.setZero();
   m.d_quad.setZero();
   m.sail.half_rho_area = m.rudder.half_rho_area = m.keel.half_rho_area = 0.0;
+  m.windage_x = m.windage_y = 0.0;
   m.boom_damping = 0.0;
   const Mat6 mm = m.m_rb + m.m_a;
   BoatState s = initial_state(m, {}, 0);
