@@ -65,6 +65,9 @@ target_link_libraries(brisa PRIVATE brisa_rl brisa_validation nlohmann_json::nlo
 
 # Python module `brisa` (python/brisa/ + the compiled _brisa) in build/python/.
 # Configure with -DPython3_EXECUTABLE=/usr/bin/python3 (the Makefile does).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)  # Debian's, with numpy (not a pyenv shim)
+endif()
 find_package(Python3 COMPONENTS Interpreter Development)
 find_package(pybind11 CONFIG QUIET)
 set(BRISA_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)

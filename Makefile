@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= 2
 PY ?= /usr/bin/python3
 
-.PHONY: all deps configure build test demo bench install-python clean
+.PHONY: all deps configure build test demo bench validation-report install-python clean
 
 all: build
 
@@ -26,6 +26,12 @@ demo: build
 
 bench: build
 	$(BUILD)/bin/brisa bench
+
+# Regenerates the committed validation report (docs/validation/: report.md and
+# figures; validation.json stays local). Run it whenever the physics changes.
+validation-report: build
+	rm -rf docs/validation
+	$(BUILD)/bin/brisa validate --out docs/validation
 
 # The Python package (with its data) into $(PY)'s site-packages; no pip needed.
 # PYTHON_PREFIX=DIR installs into DIR instead (e.g. a user directory on PYTHONPATH).

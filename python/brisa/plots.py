@@ -53,10 +53,13 @@ def _figure(exp: dict, path: pathlib.Path) -> None:
     plt.close(fig)
 
 
-def _fmt(v) -> str:
-    if v is None:
-        return "n/a"
-    return f"{v:.4g}" if isinstance(v, float) else str(v)
+def _fmt(v, unit: str = "") -> str:
+    text = "n/a" if v is None else f"{v:.4g}" if isinstance(v, float) else str(v)
+    return text if unit in ("", "1") or v is None else f"{text} {unit}"
+
+
+def _cell(text: str) -> str:
+    return text.replace("|", "\\|")
 
 
 def report(out_dir: str) -> pathlib.Path:
@@ -75,8 +78,8 @@ def report(out_dir: str) -> pathlib.Path:
         "|---|---|---|---|---|",
     ]
     for c in checks:
-        lines.append(f"| {'pass' if c['pass'] else '**FAIL**'} | `{c['name']}` | {_fmt(c['value'])} {c['unit']} "
-                     f"| {c['expected']} | {c['figure']} |")
+        lines.append(f"| {'pass' if c['pass'] else '**FAIL**'} | `{c['name']}` | {_fmt(c['value'], c['unit'])} "
+                     f"| {_cell(c['expected'])} | {_cell(c['figure'])} |")
     for exp in data["experiments"]:
         png = f"{exp['id']}.png"
         _figure(exp, out / png)
@@ -85,7 +88,7 @@ def report(out_dir: str) -> pathlib.Path:
                   "", f"![{exp['id']}]({png})", ""]
         if exp["values"]:
             lines += ["| quantity | value |", "|---|---|"]
-            lines += [f"| {k} | {_fmt(v['value'])} {v['unit']} |" for k, v in exp["values"].items()]
+            lines += [f"| {k} | {_fmt(v['value'], v['unit'])} |" for k, v in exp["values"].items()]
     path = out / "report.md"
     path.write_text("\n".join(lines) + "\n")
     return path
