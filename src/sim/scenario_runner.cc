@@ -33,7 +33,8 @@ Scenario with_seed(Scenario s, std::uint64_t seed) {
 ScenarioRunner::ScenarioRunner(const Scenario& s, const BoatModel& m)
     : scenario_(s),
       sim_(m, make_world(s, m.gravity), s.dt_s),
-      sensors_(m, s.origin_lat_deg, s.origin_lon_deg) {
+      sensors_(m, s.origin_lat_deg, s.origin_lon_deg),
+      obstacles_(s.obstacles) {
   if (s.controller.type != ControllerType::scripted)
     throw std::invalid_argument("only the scripted controller is supported");
   if (!(s.dt_s > 0.0) || !(s.duration_s > 0.0) || !(s.output.log_period_s > 0.0))
@@ -90,6 +91,24 @@ void ScenarioRunner::update_waypoints() {
   stats_.waypoints_reached = static_cast<int>(next_waypoint_);
 }
 
+// Contact model (docs/world.md): the hull footprint is checked against every
+// obstacle after each step; on a contact the boat stops (velocities zeroed)
+// and the run ends there, flagged.
+bool ScenarioRunner::check_collisions() {
+  if (obstacles_.size() == 0) return false;
+  const BoatState& s = sim_.state();
+  const CollisionResult c = collisions_.check(obstacles_, Pose2{s.eta[0], s.eta[1], s.eta[5]}, s.time_s);
+  if (!c.collided) return false;
+  stats_.collided = true;
+  stats_.collided_at_s = s.time_s;
+  stats_.collision_obstacle = c.obstacle;
+  stats_.collision_point_ne = c.contact.point;
+  BoatState& held = sim_.mutable_state();
+  held.nu.setZero();
+  held.boom_rate_radps = 0.0;
+  return true;
+}
+
 // Sensors sample on their own clocks from every step's StepData (the forces
 // of the step's start state), with the boat's noise stream.
 void ScenarioRunner::update_sensors() {
@@ -107,6 +126,7 @@ TrajectorySample ScenarioRunner::sample(std::int64_t k) {
   TrajectorySample r = make_sample(sim_, static_cast<double>(k) * scenario_.dt_s, command_,
                                    wind_from_rad_, stats_.waypoints_reached);
   r.sensors = sensors_.readings();
+  r.collided = stats_.collided ? 1 : 0;
   return r;
 }
 
@@ -147,6 +167,12 @@ const RunStats& ScenarioRunner::run(const RowSink& sink) {
     update_sensors();
     stats_.distance_m += std::hypot(s.eta[0] - n0, s.eta[1] - e0);
     stats_.max_abs_roll_rad = std::max(stats_.max_abs_roll_rad, std::abs(s.eta[3]));
+    if (check_collisions()) {  // the contact's row is the last one
+      ++k;
+      sink(sample(k), sim_.data());
+      ++stats_.rows;
+      break;
+    }
   }
   stats_.steps = k;
   stats_.simulated_s = static_cast<double>(k) * dt;

@@ -14,6 +14,7 @@
 #include "sim/sensors/sensor_suite.h"
 #include "sim/simulator.h"
 #include "sim/trajectory_sample.h"
+#include "sim/world/collision.h"
 
 namespace brisa {
 
@@ -38,6 +39,10 @@ struct RunStats {
   double max_abs_roll_rad = 0.0;
   int waypoints_reached = 0;
   bool diverged = false;
+  bool collided = false;        ///< the hull touched an obstacle: the run stops there
+  double collided_at_s = 0.0;   ///< end time of the step that touched
+  int collision_obstacle = -1;  ///< index in the scenario's obstacle list
+  Vec2 collision_point_ne = Vec2::Zero();
   double diverged_at_s = 0.0;   ///< start time of the step that diverged
   double wall_s = 0.0;          ///< wall-clock time of the loop (incl. the sink)
   TrajectorySample final;       ///< the last state (the last finite one if diverged)
@@ -79,6 +84,9 @@ class ScenarioRunner {
   std::size_t next_waypoint_ = 0;
   bool ran_ = false;
   RunStats stats_;
+  ObstacleSet obstacles_;
+  CollisionChecker collisions_;
+  bool check_collisions();
 };
 
 }  // namespace brisa

@@ -26,6 +26,7 @@ struct TrajectorySample {
   double rudder_cmd_deg = 0.0, sheet_cmd_deg = 0.0;
   int propeller_cmd = 0;
   int waypoints_reached = 0;
+  int collided = 0;  ///< 1 on the row of the contact that ended the run
   SensorReadings sensors;  ///< latest sensor readings (held between samples)
 };
 

@@ -124,6 +124,42 @@ TEST(ScenarioRunner, HeadingCommandsEngageTheAutopilotUntilARudderCommand) {
   EXPECT_EQ(rows[35].rudder_cmd_deg, 0.0);  // released by the rudder command at 30 s
 }
 
+Obstacle buoy(double north_m, double east_m, double radius_m) {
+  Obstacle o;
+  o.shape = Circle{radius_m};
+  o.pose = Pose2{north_m, east_m, 0.0};
+  return o;
+}
+
+TEST(ScenarioRunner, MotoringIntoABuoyStopsTheBoatAtTheContact) {
+  Scenario s = base_scenario(60.0);
+  s.output.log_period_s = 0.5;
+  s.controller.commands = {command(0.0, 0.0, std::nullopt, 5)};  // full ahead, heading north
+  s.obstacles = {buoy(100.0, 20.0, 1.0), buoy(30.0, 0.0, 1.0)};  // the second is on the course
+  RunStats st;
+  const auto rows = run_rows(s, &st);
+  ASSERT_TRUE(st.collided);
+  EXPECT_EQ(st.collision_obstacle, 1);
+  EXPECT_LT(st.simulated_s, 60.0);  // the run ended at the contact
+  // bow (1.24 m ahead of the origin) at the buoy's edge: origin near 30 - 1 - 1.24 m north
+  EXPECT_NEAR(rows.back().north_m, 30.0 - 1.0 - 1.2447, 0.06);
+  EXPECT_EQ(rows.back().collided, 1);
+  EXPECT_EQ(rows[rows.size() - 2].collided, 0);
+  EXPECT_EQ(rows.back().surge_mps, 0.0);  // stopped
+  EXPECT_NEAR(st.collision_point_ne.x(), 29.0, 0.06);
+}
+
+TEST(ScenarioRunner, PassingHalfAMetreClearIsNoCollision) {
+  Scenario s = base_scenario(30.0);
+  s.output.log_period_s = 1.0;
+  s.controller.commands = {command(0.0, 0.0, std::nullopt, 5)};
+  s.obstacles = {buoy(30.0, 0.9584 / 2 + 0.5 + 1.0, 1.0)};  // beam/2 + 0.5 m + radius east of the track
+  RunStats st;
+  run_rows(s, &st);
+  EXPECT_FALSE(st.collided);
+  EXPECT_NEAR(st.simulated_s, 30.0, 1e-9);
+}
+
 TEST(ScenarioRunner, DefaultsBeforeTheFirstCommand) {
   Scenario s = base_scenario(0.2);
   s.controller.commands = {command(0.1, std::nullopt, 30.0, std::nullopt)};

@@ -29,7 +29,15 @@ nlohmann::ordered_json summary_json(const Scenario& s, const RunStats& st) {
   j["max_abs_roll_deg"] = rad2deg(st.max_abs_roll_rad);
   j["waypoints_reached"] = st.waypoints_reached;
   j["waypoints_total"] = s.waypoints.points.size();
-  j["collided"] = false;  // obstacles are not supported yet
+  j["collided"] = st.collided;
+  if (st.collided) {
+    const Obstacle& o = s.obstacles[static_cast<std::size_t>(st.collision_obstacle)];
+    j["collision"] = {{"t_s", st.collided_at_s},
+                      {"obstacle_index", st.collision_obstacle},
+                      {"obstacle_name", o.name},
+                      {"north_m", st.collision_point_ne.x()},
+                      {"east_m", st.collision_point_ne.y()}};
+  }
   j["diverged"] = st.diverged;
   j["diverged_at_s"] = st.diverged ? nlohmann::ordered_json(st.diverged_at_s) : nlohmann::ordered_json();
   j["final"] = sample_json(st.final);

@@ -10,6 +10,7 @@
 
 #include "sim/actuators/autopilot.h"
 #include "sim/fields/waves.h"
+#include "sim/world/obstacle.h"
 #include "sim/state.h"
 
 namespace brisa {
@@ -89,6 +90,7 @@ struct Scenario {
   ScenarioWaves waves;
   ScenarioCurrent current;
   WaypointList waypoints;
+  std::vector<Obstacle> obstacles;  ///< buoys, boxes, islands; static or moving (docs/world.md)
   ScenarioController controller;
   std::vector<WeatherEvent> events;  ///< sorted by t_s
   ScenarioOutput output;

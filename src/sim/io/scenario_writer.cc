@@ -90,6 +90,57 @@ void emit_waypoints(YAML::Emitter& out, const WaypointList& w) {
   out << YAML::EndSeq << YAML::EndMap;
 }
 
+void emit_points(YAML::Emitter& out, const char* k, const std::vector<Vec2>& points) {
+  key(out, k);
+  out << YAML::Flow << YAML::BeginSeq;
+  for (const Vec2& p : points)
+    out << YAML::Flow << YAML::BeginSeq << format_number(p.x()) << format_number(p.y()) << YAML::EndSeq;
+  out << YAML::EndSeq;
+}
+
+void emit_obstacles(YAML::Emitter& out, const std::vector<Obstacle>& obstacles) {
+  key(out, "obstacles");
+  begin_list(out, obstacles.empty());
+  for (const Obstacle& o : obstacles) {
+    out << YAML::Flow << YAML::BeginMap;
+    key(out, "type");
+    if (const auto* c = std::get_if<Circle>(&o.shape)) {
+      out << "buoy";
+      emit_number(out, "north_m", o.pose.north_m);
+      emit_number(out, "east_m", o.pose.east_m);
+      emit_number(out, "radius_m", c->radius_m);
+    } else if (const auto* b = std::get_if<Box>(&o.shape)) {
+      out << "box";
+      emit_number(out, "north_m", o.pose.north_m);
+      emit_number(out, "east_m", o.pose.east_m);
+      emit_number(out, "length_m", 2.0 * b->half_length_m);
+      emit_number(out, "width_m", 2.0 * b->half_width_m);
+      emit_deg(out, "heading_deg", o.pose.heading_rad);
+    } else {
+      out << "island";
+      emit_points(out, "polygon", std::get<Polygon>(o.shape).vertices);
+    }
+    if (!o.name.empty()) emit_string(out, "name", o.name);
+    if (const auto* v = std::get_if<ConstantVelocity>(&o.motion)) {
+      key(out, "motion");
+      out << YAML::Flow << YAML::BeginMap;
+      key(out, "velocity_ne_mps");
+      out << YAML::Flow << YAML::BeginSeq << format_number(v->velocity_mps.x())
+          << format_number(v->velocity_mps.y()) << YAML::EndSeq << YAML::EndMap;
+    } else if (const auto* p = std::get_if<WaypointPath>(&o.motion)) {
+      key(out, "motion");
+      out << YAML::Flow << YAML::BeginMap;
+      emit_points(out, "path_ne_m", p->points);
+      emit_number(out, "speed_mps", p->speed_mps);
+      key(out, "loop");
+      out << (p->loop ? "true" : "false");
+      out << YAML::EndMap;
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+}
+
 void emit_controller(YAML::Emitter& out, const ScenarioController& c) {
   key(out, "controller");
   out << YAML::BeginMap;
@@ -180,6 +231,7 @@ std::string resolved_scenario_yaml(const Scenario& s) {
   emit_deg(out, "to_deg", s.current.to_rad);
   out << YAML::EndMap;
 
+  emit_obstacles(out, s.obstacles);
   emit_waypoints(out, s.waypoints);
   emit_controller(out, s.controller);
   emit_events(out, s.events);

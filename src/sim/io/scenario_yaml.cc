@@ -109,6 +109,80 @@ void read_waypoints(YamlMap& m, WaypointList& w) {
   }
 }
 
+// A list of [north_m, east_m] pairs at `key` (at least `min` of them).
+bool read_points(YamlMap& m, std::string_view key, std::vector<Vec2>& out, std::size_t min) {
+  const YAML::Node* pts = m.take(key);
+  if (!pts) return false;
+  if (!pts->IsSequence() || pts->size() < min) {
+    m.error(key, "must be a list of at least " + std::to_string(min) + " [north_m, east_m] pairs");
+    return false;
+  }
+  std::size_t i = 0;
+  bool ok = true;
+  for (const auto& item : *pts) {
+    double ne[2] = {0.0, 0.0};
+    const std::string path = m.path(key) + "[" + std::to_string(i++) + "]";
+    ok = read_numbers(m.diagnostics(), item, path, node_line(item, m.line(key)), ne, 2) && ok;
+    out.emplace_back(ne[0], ne[1]);
+  }
+  return ok;
+}
+
+void read_motion(YamlMap& m, Motion& motion) {
+  const bool velocity = m.has("velocity_ne_mps"), path = m.has("path_ne_m");
+  if (velocity == path) {
+    m.problem("give velocity_ne_mps: [north, east] or path_ne_m: [[n, e], ...] (with speed_mps)");
+    return m.skip_rest();
+  }
+  if (velocity) {
+    double v[2] = {0.0, 0.0};
+    if (const YAML::Node* n = m.take("velocity_ne_mps"))
+      if (read_numbers(m.diagnostics(), *n, m.path("velocity_ne_mps"), m.line("velocity_ne_mps"), v, 2))
+        motion = ConstantVelocity{Vec2(v[0], v[1])};
+    return;
+  }
+  WaypointPath p;
+  read_points(m, "path_ne_m", p.points, 2);
+  m.require("speed_mps", p.speed_mps, Rule::positive());
+  m("loop", p.loop);
+  motion = p;
+}
+
+void read_obstacle(YamlMap& m, std::vector<Obstacle>& out) {
+  Obstacle o;
+  const Words types = {"buoy", "box", "island"};
+  const int type = read_choice(m, "type", types, -2);
+  if (type == -2) m.problem("missing key 'type' (buoy, box or island)");
+  if (type < 0) return m.skip_rest();
+  m("name", o.name);
+  if (type == 2) {
+    Polygon poly;
+    read_points(m, "polygon", poly.vertices, 3);
+    if (!m.has("polygon")) m.problem("an island needs polygon: [[north_m, east_m], ...]");
+    o.shape = poly;
+  } else {
+    m.require("north_m", o.pose.north_m);
+    m.require("east_m", o.pose.east_m);
+    if (type == 0) {
+      Circle c;
+      m("radius_m", c.radius_m, Rule::positive());
+      o.shape = c;
+    } else {
+      Box b;
+      double length = 2.0 * b.half_length_m, width = 2.0 * b.half_width_m;
+      m("length_m", length, Rule::positive());
+      m("width_m", width, Rule::positive());
+      b.half_length_m = 0.5 * length, b.half_width_m = 0.5 * width;
+      read_deg(m, "heading_deg", o.pose.heading_rad);
+      o.shape = b;
+    }
+  }
+  m.map("motion", [&](YamlMap& x) { read_motion(x, o.motion); });
+  const std::string problem = obstacle_problem(o);
+  if (m.diagnostics().empty() && !problem.empty()) m.problem(problem);
+  out.push_back(std::move(o));
+}
+
 void read_command(YamlMap& m, std::vector<ScriptedCommand>& cmds) {
   ScriptedCommand c;
   if (m.require("t_s", c.t_s, Rule::nonnegative()) && !cmds.empty() && c.t_s < cmds.back().t_s)
@@ -188,9 +262,7 @@ bool read_scenario(YamlMap& m, Scenario& s) {
   m.map("wind", [&](YamlMap& x) { read_wind(x, s.wind); });
   m.map("waves", [&](YamlMap& x) { read_waves(x, s.waves); });
   m.map("current", [&](YamlMap& x) { read_current(x, s.current); });
-  if (const YAML::Node* obstacles = m.take("obstacles"))
-    if (!obstacles->IsNull() && !(obstacles->IsSequence() && obstacles->size() == 0))
-      m.error("obstacles", "obstacles are not supported yet (world issue)");
+  m.list("obstacles", [&](YamlMap& x, std::size_t) { read_obstacle(x, s.obstacles); });
   m.map("waypoints", [&](YamlMap& x) { read_waypoints(x, s.waypoints); });
   m.map("controller", [&](YamlMap& x) { read_controller(x, s.controller); });
   m.list("events", [&](YamlMap& x, std::size_t) { read_event(x, s.events); });

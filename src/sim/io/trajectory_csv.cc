@@ -37,7 +37,7 @@ constexpr const char* kForceAxes[] = {"_X_n", "_Y_n", "_Z_n", "_K_nm", "_M_nm", 
 
 // Extras after the contract columns (before strips and force terms).
 constexpr const char* kExtraColumns[] = {"rudder_cmd_deg", "sheet_cmd_deg", "propeller_cmd",
-                                         "waypoints_reached", "sail_aoa_deg", "rudder_aoa_deg",
+                                         "waypoints_reached", "collided", "sail_aoa_deg", "rudder_aoa_deg",
                                          "keel_aoa_deg"};
 
 // Latest sensor readings (docs/sensors.md), held between samples.
@@ -139,6 +139,8 @@ void TrajectoryCsv::append_row(const TrajectorySample& s, const StepData& d, std
   append_int(out, s.propeller_cmd);
   out += ',';
   append_int(out, s.waypoints_reached);
+  out += ',';
+  append_int(out, s.collided);
   for (const FoilData* f : {&d.sail, &d.rudder, &d.keel}) {
     out += ',';
     append_number(out, rad2deg(f->alpha_rad));

@@ -95,12 +95,29 @@ inline void expect_same_scenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.current.to_rad, b.current.to_rad);
   EXPECT_EQ(a.waypoints.tolerance_m, b.waypoints.tolerance_m);
   EXPECT_EQ(a.waypoints.points, b.waypoints.points);
+  ASSERT_EQ(a.obstacles.size(), b.obstacles.size());
+  for (std::size_t i = 0; i < a.obstacles.size(); ++i) {
+    const Obstacle &x = a.obstacles[i], &y = b.obstacles[i];
+    EXPECT_EQ(x.shape.index(), y.shape.index()) << i;
+    EXPECT_EQ(x.motion.index(), y.motion.index()) << i;
+    EXPECT_EQ(x.name, y.name) << i;
+    EXPECT_EQ(x.pose.north_m, y.pose.north_m) << i;
+    EXPECT_EQ(x.pose.east_m, y.pose.east_m) << i;
+    EXPECT_EQ(x.pose.heading_rad, y.pose.heading_rad) << i;
+    if (const auto* c = std::get_if<Circle>(&x.shape)) EXPECT_EQ(c->radius_m, std::get<Circle>(y.shape).radius_m);
+    if (const auto* p = std::get_if<Polygon>(&x.shape)) EXPECT_EQ(p->vertices, std::get<Polygon>(y.shape).vertices);
+    if (const auto* w = std::get_if<WaypointPath>(&x.motion)) {
+      EXPECT_EQ(w->points, std::get<WaypointPath>(y.motion).points);
+      EXPECT_EQ(w->speed_mps, std::get<WaypointPath>(y.motion).speed_mps);
+    }
+  }
   EXPECT_EQ(a.controller.type, b.controller.type);
   ASSERT_EQ(a.controller.commands.size(), b.controller.commands.size());
   for (std::size_t i = 0; i < a.controller.commands.size(); ++i) {
     const auto &x = a.controller.commands[i], &y = b.controller.commands[i];
     EXPECT_EQ(x.t_s, y.t_s) << i;
     EXPECT_EQ(x.rudder_rad, y.rudder_rad) << i;
+    EXPECT_EQ(x.heading_rad, y.heading_rad) << i;
     EXPECT_EQ(x.sheet_rad, y.sheet_rad) << i;
     EXPECT_EQ(x.propeller, y.propeller) << i;
   }

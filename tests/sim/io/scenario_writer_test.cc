@@ -41,6 +41,17 @@ std::string with_boat_name(const std::string& text) {
 
 TEST_F(ScenarioYamlResolved, FullScenarioRoundTrips) { expect_round_trip(with_boat_name(kFullScenarioYaml)); }
 
+TEST_F(ScenarioYamlResolved, ObstaclesRoundTrip) {
+  expect_round_trip(replaced(with_boat_name(kFullScenarioYaml), "obstacles: []",
+                             "obstacles:\n"
+                             "  - {type: buoy, north_m: 30, east_m: 10, radius_m: 1.0, name: red_1}\n"
+                             "  - {type: box, north_m: 60.5, east_m: -2, length_m: 3, width_m: 1.5, heading_deg: 33}\n"
+                             "  - {type: island, polygon: [[200, -20], [260, -10], [250, 40], [190, 30]]}\n"
+                             "  - {type: buoy, north_m: 0, east_m: 80, motion: {velocity_ne_mps: [0.5, -0.25]}}\n"
+                             "  - {type: box, north_m: 0, east_m: 0, motion: {path_ne_m: [[0, 90], [50, 90]], "
+                             "speed_mps: 2, loop: true}}"));
+}
+
 TEST_F(ScenarioYamlResolved, AbsoluteBoatPathRoundTrips) {
   expect_round_trip(replaced(kFullScenarioYaml, "boat: ../boats/tiny.yaml",
                              "boat: " + (dir_.path() / "boats/tiny.yaml").string()));

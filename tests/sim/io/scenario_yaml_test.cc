@@ -281,6 +281,37 @@ TEST_F(ScenarioYaml, HeadingCommandsAndAutopilotGains) {
   EXPECT_NE(both.rule.find("not both"), std::string::npos);
 }
 
+TEST_F(ScenarioYaml, ObstaclesOfEveryKind) {
+  const Scenario s = parse(kMinimal +
+                           "obstacles:\n"
+                           "  - {type: buoy, north_m: 30, east_m: 10, radius_m: 1.0, name: red_1}\n"
+                           "  - {type: box, north_m: 60, east_m: 0, length_m: 3, width_m: 1, heading_deg: 90}\n"
+                           "  - {type: island, polygon: [[200, -20], [260, -10], [250, 40], [190, 30]]}\n"
+                           "  - {type: buoy, north_m: 0, east_m: 50, motion: {velocity_ne_mps: [1, 0]}}\n"
+                           "  - {type: box, north_m: 0, east_m: 0, motion: {path_ne_m: [[0, 0], [50, 0]], speed_mps: 2, loop: true}}\n");
+  ASSERT_EQ(s.obstacles.size(), 5u);
+  EXPECT_EQ(std::get<Circle>(s.obstacles[0].shape).radius_m, 1.0);
+  EXPECT_EQ(s.obstacles[0].name, "red_1");
+  EXPECT_EQ(std::get<Box>(s.obstacles[1].shape).half_length_m, 1.5);
+  EXPECT_NEAR(s.obstacles[1].pose.heading_rad, kPi / 2, 1e-12);
+  EXPECT_EQ(std::get<Polygon>(s.obstacles[2].shape).vertices.size(), 4u);
+  EXPECT_EQ(std::get<ConstantVelocity>(s.obstacles[3].motion).velocity_mps, Vec2(1.0, 0.0));
+  EXPECT_TRUE(std::get<WaypointPath>(s.obstacles[4].motion).loop);
+}
+
+TEST_F(ScenarioYaml, BadObstaclesNameTheItem) {
+  const auto ds = errors(kMinimal +
+                         "obstacles:\n"
+                         "  - {type: rock, north_m: 1, east_m: 1}\n"
+                         "  - {type: buoy, north_m: 1, radius_m: -2}\n"
+                         "  - {type: island, polygon: [[0, 0], [1, 1]]}\n");
+  ASSERT_EQ(ds.size(), 4u) << test::all_messages(ds);
+  EXPECT_EQ(ds[0].key, "obstacles[0].type");
+  EXPECT_TRUE(find_key(ds, "obstacles[1].east_m"));
+  EXPECT_EQ(find_key(ds, "obstacles[1].radius_m")->rule, "must be > 0");
+  EXPECT_EQ(find_key(ds, "obstacles[2].polygon")->line, 6);
+}
+
 TEST_F(ScenarioYaml, MalformedYamlReportsTheParserLine) {
   const std::string text = "version: 1\nduration_s: 10\nwind: {speed_kn: 12, from_deg: 270\nseed: 1\n";
   const auto ds = errors(text);
@@ -317,8 +348,6 @@ TEST_F(ScenarioYaml, UnsupportedModelsSayWhichIssueBringsThem) {
        "wind model 'timeseries' is not supported yet (weather issue)"},
       {"waves: {model: gerstner, from_wind: true, fetch_km: 10}", "waves.from_wind",
        "waves from the wind are not supported yet (waves issue)"},
-      {"obstacles:\n  - {type: buoy, north_m: 30, east_m: 10, radius_m: 1.0}", "obstacles",
-       "obstacles are not supported yet (world issue)"},
       {"controller: {type: pid}", "controller.type", "controller 'pid' is not supported yet (agents issue)"},
       {"controller: {type: policy, path: p.pt, task: Eboat63-v0}", "controller.type",
        "controller 'policy' is not supported yet (agents issue)"},
