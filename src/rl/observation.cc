@@ -43,6 +43,12 @@ double raw_observation(ObsKind k, const NavValues& nav, const BoatState& s) {
     case ObsKind::rudder: return s.rudder_rad;
     case ObsKind::propeller: return static_cast<double>(s.propeller_level);
     case ObsKind::roll: return s.eta[3];
+    case ObsKind::sector_port_outer:
+    case ObsKind::sector_port:
+    case ObsKind::sector_ahead:
+    case ObsKind::sector_starboard:
+    case ObsKind::sector_starboard_outer:
+      return nav.sectors_m[static_cast<std::size_t>(static_cast<int>(k) - static_cast<int>(ObsKind::sector_port_outer))];
   }
   return 0.0;
 }
@@ -67,6 +73,11 @@ void default_range(ObsKind k, double d_max_m, double& low, double& high) {
     case ObsKind::boom: low = -kPi / 2, high = kPi / 2; return;
     case ObsKind::rudder: low = -deg2rad(60.0), high = deg2rad(60.0); return;
     case ObsKind::propeller: low = -5.0, high = 5.0; return;
+    case ObsKind::sector_port_outer:
+    case ObsKind::sector_port:
+    case ObsKind::sector_ahead:
+    case ObsKind::sector_starboard:
+    case ObsKind::sector_starboard_outer: low = 0.0, high = 60.0; return;
   }
 }
 

@@ -2,6 +2,7 @@
 // state, each scaled linearly to [-1, 1] and clipped (docs/tasks.md).
 #pragma once
 
+#include <array>
 #include <span>
 
 #include "core/types.h"
@@ -19,6 +20,7 @@ struct NavValues {
   double surge_mps = 0.0;
   double aws_mps = 0.0;
   double awa_rad = 0.0;               ///< 0 = head to wind, + = from starboard
+  std::array<double, 5> sectors_m{60.0, 60.0, 60.0, 60.0, 60.0};  ///< ray-scanner sector minima
 };
 
 NavValues nav_values(const BoatModel& m, const World& w, const BoatState& s, const Vec2& waypoint_ne);

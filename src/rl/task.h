@@ -40,6 +40,11 @@ enum class ObsKind {
   rudder,                 ///< rudder angle [rad]
   propeller,              ///< propeller level [1]
   roll,                   ///< roll, + = starboard down [rad]
+  sector_port_outer,      ///< ray-scanner sector minima [m] (spec §7), port-outer ..
+  sector_port,
+  sector_ahead,
+  sector_starboard,
+  sector_starboard_outer,  ///< .. starboard-outer
 };
 
 /// One observation: raw value x scaled to clip(2 (x - low) / (high - low) - 1, -1, 1).
@@ -61,6 +66,16 @@ struct RewardParams {
   double propeller_max_level = 5.0;
 };
 
+/// One box obstacle placed at every reset (spec §9.4, Eboat103's box2), in
+/// the frame of the start -> waypoint line: `ahead_m` along it from the
+/// start, `lateral_m` to its right (+ = to starboard when facing the waypoint).
+struct TaskObstacle {
+  bool enabled = false;
+  double length_m = 1.5, width_m = 1.5;
+  Sampler ahead_m, lateral_m;
+  double empty_probability = 0.0;  ///< chance of an episode without it
+};
+
 struct TaskSpec {
   std::string id;
   std::string file;          ///< the task file it came from
@@ -80,6 +95,7 @@ struct TaskSpec {
   double waypoint_distance_m = 100.0;
   double waypoint_bearing_rad = 0.0;  ///< from the start position, compass
   double wind_shear_exponent = 0.11;
+  TaskObstacle obstacle;
   RewardParams reward;
 };
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/rotation.h"
 #include "core/units.h"
 #include "rl/action.h"
 #include "rl/observation.h"
@@ -31,6 +32,11 @@ WaypointEnv::WaypointEnv(std::shared_ptr<const TaskSpec> task, std::shared_ptr<c
   if (substeps_ < 1 || std::abs(substeps_ * task_->physics_dt_s - task_->control_period_s) > 1e-9)
     throw std::invalid_argument("task " + task_->id + ": control_period_s must be a multiple of physics_dt_s");
   rest_state_ = initial_state(*model_, StartPose{}, 0);
+  RayScannerConfig scan;
+  scan.mount_m = model_->params.sensors.ray_scanner_m;
+  scanner_ = RayScanner(scan);
+  for (const ObsTerm& o : task_->observations)
+    scans_ = scans_ || (o.kind >= ObsKind::sector_port_outer && o.kind <= ObsKind::sector_starboard_outer);
   World& w = sim_.mutable_world();
   w.wind.shear_exponent = task_->wind_shear_exponent;
 }
@@ -60,6 +66,8 @@ void WaypointEnv::reset(std::optional<std::uint64_t> seed, const ResetOptions& o
   const double speed = draw(t.wind_speed_mps);
   const double from = draw(t.wind_from_rad);
   const double heading = draw(t.heading_rad);
+  double ahead = 0.0, lateral = 0.0, empty = 1.0;  // tasks without an obstacle draw nothing here
+  if (t.obstacle.enabled) ahead = draw(t.obstacle.ahead_m), lateral = draw(t.obstacle.lateral_m), empty = rng_.uniform();
   const std::uint64_t noise_seed = derive_seed(rng_.next_u64(), kBoatNoiseStream);
   conditions_ = EnvInfo{};
   conditions_.wind_speed_mps = o.wind_speed_mps.value_or(speed);
@@ -78,6 +86,10 @@ void WaypointEnv::reset(std::optional<std::uint64_t> seed, const ResetOptions& o
   if (!(d0 > 0.0) || !std::isfinite(bearing))
     throw std::invalid_argument("reset options: waypoint_distance_m must be > 0 and the bearing finite");
   waypoint_ = Vec2(d0 * std::cos(bearing), d0 * std::sin(bearing));
+  ResetOptions place = o;
+  if (t.obstacle.enabled && !o.obstacle_ahead_m && empty >= t.obstacle.empty_probability)
+    place.obstacle_ahead_m = ahead, place.obstacle_lateral_m = o.obstacle_lateral_m.value_or(lateral);
+  place_obstacle(place, bearing);
   d_max_ = max_distance(t.reward, d0);
   steps_ = 0;
   episode_return_ = 0.0;
@@ -88,8 +100,38 @@ void WaypointEnv::reset(std::optional<std::uint64_t> seed, const ResetOptions& o
   info.distance_m = d_prev_;
 }
 
+// The task's box (spec §9.4) in the start -> waypoint frame; none without
+// obstacle_ahead_m. Rebuilt per episode (allocates at reset only).
+void WaypointEnv::place_obstacle(const ResetOptions& o, double bearing_rad) {
+  if (!task_->obstacle.enabled || !o.obstacle_ahead_m) {
+    obstacles_ = ObstacleSet();
+    return;
+  }
+  const double a = *o.obstacle_ahead_m, l = o.obstacle_lateral_m.value_or(0.0);
+  Obstacle box;
+  box.shape = brisa::Box{0.5 * task_->obstacle.length_m, 0.5 * task_->obstacle.width_m};
+  box.pose = Pose2{a * std::cos(bearing_rad) - l * std::sin(bearing_rad),
+                   a * std::sin(bearing_rad) + l * std::cos(bearing_rad), bearing_rad};
+  box.name = "box";
+  obstacles_ = ObstacleSet({box});
+}
+
+// Hull contact after a physics step: the boat stops (velocities zeroed).
+bool WaypointEnv::collided() {
+  if (obstacles_.size() == 0) return false;
+  const BoatState& s = sim_.state();
+  if (!collisions_.check(obstacles_, Pose2{s.eta[0], s.eta[1], s.eta[5]}, s.time_s).collided) return false;
+  sim_.mutable_state().nu.setZero();
+  return true;
+}
+
 void WaypointEnv::observe(float* obs) {
-  const NavValues nav = nav_values(*model_, sim_.world(), sim_.state(), waypoint_);
+  NavValues nav = nav_values(*model_, sim_.world(), sim_.state(), waypoint_);
+  if (scans_) {
+    const BoatState& s = sim_.state();
+    scanner_.scan(obstacles_, s, rzyx(s.eta[3], s.eta[4], s.eta[5]), sim_.mutable_state().rng);
+    nav.sectors_m = scanner_.reading().sectors_m;
+  }
   write_observation(task_->observations, nav, sim_.state(), d_max_, obs);
   d_prev_ = nav.distance_m;
 }
@@ -102,7 +144,11 @@ void WaypointEnv::step(const float* action, float* obs, StepResult& out) {
       throw std::invalid_argument("action[" + std::to_string(i) + "] = " + std::to_string(action[i]) +
                                   ": must be finite, in [-1, 1]");
   command_ = map_action(t.actions, t.propeller_mapping, *model_, action, command_);
-  for (int k = 0; k < substeps_ && !sim_.state().diverged; ++k) sim_.step(command_);
+  bool hit = false;
+  for (int k = 0; k < substeps_ && !sim_.state().diverged && !hit; ++k) {
+    sim_.step(command_);
+    hit = collided();
+  }
 
   const double d_prev = d_prev_;
   const BoatState& s = sim_.state();
@@ -120,8 +166,10 @@ void WaypointEnv::step(const float* action, float* obs, StepResult& out) {
     const RewardOutcome r =
         waypoint_reward(t.reward, d_prev, d_prev_, d_max_, static_cast<double>(s.propeller_level));
     out.reward = r.reward;
-    out.terminated = r.success || r.too_far;
-    out.info.is_success = r.success;
+    out.terminated = r.success || r.too_far || hit;
+    out.info.is_success = r.success && !hit;
+    out.info.collided = hit;
+    if (hit) out.reward = -1.0;  // a collision ends the episode like D > D_max
     out.info.distance_m = d_prev_;
   }
   out.truncated = !out.terminated && steps_ >= t.max_episode_steps;

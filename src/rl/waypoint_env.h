@@ -14,7 +14,9 @@
 #include "rl/box.h"
 #include "rl/task.h"
 #include "sim/model/boat_model.h"
+#include "sim/sensors/ray_scanner.h"
 #include "sim/simulator.h"
+#include "sim/world/collision.h"
 
 namespace brisa::rl {
 
@@ -43,6 +45,7 @@ struct StepResult {
 struct ResetOptions {
   std::optional<double> wind_speed_mps, wind_from_rad, heading_rad;
   std::optional<double> waypoint_distance_m, waypoint_bearing_rad;
+  std::optional<double> obstacle_ahead_m, obstacle_lateral_m;  ///< place the task's obstacle (always there)
 };
 
 class WaypointEnv {
@@ -66,11 +69,14 @@ class WaypointEnv {
   double max_distance_m() const { return d_max_; }
   Vec2 waypoint_ne() const { return waypoint_; }
   const Simulator& simulator() const { return sim_; }
+  const ObstacleSet& obstacles() const { return obstacles_; }
   /// Physics steps per env step.
   int substeps() const { return substeps_; }
 
  private:
   double draw(const Sampler& s);
+  void place_obstacle(const ResetOptions& o, double bearing_rad);
+  bool collided();
   void observe(float* obs);
 
   std::shared_ptr<const TaskSpec> task_;
@@ -88,6 +94,10 @@ class WaypointEnv {
   double d_prev_ = 0.0, d_max_ = 0.0;
   Actuation command_;
   EnvInfo conditions_;
+  ObstacleSet obstacles_;
+  CollisionChecker collisions_;
+  RayScanner scanner_;
+  bool scans_ = false;  ///< the task observes ray-scanner sectors
 };
 
 }  // namespace brisa::rl

@@ -171,3 +171,16 @@ def test_bad_reset_options():
     env = brisa.make("Eboat63-v0")
     with pytest.raises(ValueError, match="unknown key 'wind'"):
         env.reset(seed=0, options={"wind": 3})
+
+
+def test_obstacle_task_collides_straight_on():
+    env = brisa.make("Eboat93-v0")
+    assert env.observation_space.shape == (10,)
+    obs, _ = env.reset(seed=0, options={"heading_rad": 0.0, "wind_speed_mps": 0.0,
+                                        "obstacle_ahead_m": 40.0, "obstacle_lateral_m": 0.0})
+    assert obs[7] < 0.5  # the box ahead, ~38 m of the scanner's 60 m
+    for _ in range(60):
+        obs, reward, terminated, truncated, info = env.step(np.array([-1, 0, 1], np.float32))
+        if terminated or truncated:
+            break
+    assert terminated and info["collided"] and reward == -1.0 and not info["is_success"]

@@ -36,13 +36,16 @@ ResetOptions reset_options(const py::dict& o) {
   get("heading_rad", r.heading_rad);
   get("waypoint_distance_m", r.waypoint_distance_m);
   get("waypoint_bearing_rad", r.waypoint_bearing_rad);
+  get("obstacle_ahead_m", r.obstacle_ahead_m);
+  get("obstacle_lateral_m", r.obstacle_lateral_m);
   for (const auto& item : o) {
     const auto key = item.first.cast<std::string>();
     if (key != "wind_speed_mps" && key != "wind_from_rad" && key != "heading_rad" &&
-        key != "waypoint_distance_m" && key != "waypoint_bearing_rad")
+        key != "waypoint_distance_m" && key != "waypoint_bearing_rad" && key != "obstacle_ahead_m" &&
+        key != "obstacle_lateral_m")
       throw py::value_error("reset options: unknown key '" + key +
                             "' (known: wind_speed_mps, wind_from_rad, heading_rad, waypoint_distance_m, "
-                            "waypoint_bearing_rad)");
+                            "waypoint_bearing_rad, obstacle_ahead_m, obstacle_lateral_m)");
   }
   return r;
 }

@@ -16,7 +16,9 @@ namespace {
 
 const Words kActionWords = {"sheet", "rudder", "propeller"};
 const Words kObsWords = {"distance", "trajectory_angle", "trajectory_angle_yara", "surge", "aws", "awa",
-                         "awa_yara", "sheet", "boom", "rudder", "propeller", "roll"};
+                         "awa_yara", "sheet", "boom", "rudder", "propeller", "roll",
+                         "sector_port_outer", "sector_port", "sector_ahead", "sector_starboard",
+                         "sector_starboard_outer"};
 
 bool is_angle(ObsKind k) {
   return k == ObsKind::trajectory_angle || k == ObsKind::trajectory_angle_yara || k == ObsKind::awa ||
@@ -118,6 +120,16 @@ void read_reset(YamlMap& m, TaskSpec& t) {
   m("wind_shear_exponent", t.wind_shear_exponent, Rule::range(0.0, 0.5));
 }
 
+void read_obstacle(YamlMap& m, TaskObstacle& o) {
+  o.enabled = true;
+  m("length_m", o.length_m, Rule::positive());
+  m("width_m", o.width_m, Rule::positive());
+  if (!m.has("ahead_m")) m.problem("missing key 'ahead_m'");
+  read_sampler(m, "ahead_m", o.ahead_m, 1.0, Rule::any());
+  read_sampler(m, "lateral_m", o.lateral_m, 1.0, Rule::any());
+  m("empty_probability", o.empty_probability, Rule::range(0.0, 1.0));
+}
+
 void read_reward(YamlMap& m, RewardParams& r) {
   m("success_radius_m", r.success_radius_m, Rule::positive());
   m("dmax_factor", r.dmax_factor, Rule::range(1.0, 10.0));
@@ -145,6 +157,7 @@ void read_task(YamlMap& m, TaskSpec& t) {
     t.observations = obs;
   }
   m.map("reset", [&](YamlMap& x) { read_reset(x, t); });
+  m.map("obstacle", [&](YamlMap& x) { read_obstacle(x, t.obstacle); });
   m.map("reward", [&](YamlMap& x) { read_reward(x, t.reward); });
 }
 
