@@ -76,6 +76,13 @@ struct TaskObstacle {
   double empty_probability = 0.0;  ///< chance of an episode without it
 };
 
+/// The original Eboat103/101 "collision": the scanner sees something closer
+/// than outer_m in an outer sector or inner_m in the three inner ones (spec §9.4).
+struct LaserCollision {
+  bool enabled = false;
+  double outer_m = 2.0, inner_m = 5.0;
+};
+
 struct TaskSpec {
   std::string id;
   std::string file;          ///< the task file it came from
@@ -96,6 +103,9 @@ struct TaskSpec {
   double waypoint_bearing_rad = 0.0;  ///< from the start position, compass
   double wind_shear_exponent = 0.11;
   TaskObstacle obstacle;
+  LaserCollision laser_collision;
+  double lateral_limit_m = 0.0;  ///< > 0: ending farther than this off the start -> waypoint line fails (-1)
+  bool auto_sheet = false;       ///< sheet = |AWA| / 2 of the previous observation (Eboat101, spec §9.5)
   RewardParams reward;
 };
 

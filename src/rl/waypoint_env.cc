@@ -1,5 +1,6 @@
 #include "rl/waypoint_env.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -132,6 +133,7 @@ void WaypointEnv::observe(float* obs) {
     scanner_.scan(obstacles_, s, rzyx(s.eta[3], s.eta[4], s.eta[5]), sim_.mutable_state().rng);
     nav.sectors_m = scanner_.reading().sectors_m;
   }
+  nav_ = nav;
   write_observation(task_->observations, nav, sim_.state(), d_max_, obs);
   d_prev_ = nav.distance_m;
 }
@@ -144,6 +146,7 @@ void WaypointEnv::step(const float* action, float* obs, StepResult& out) {
       throw std::invalid_argument("action[" + std::to_string(i) + "] = " + std::to_string(action[i]) +
                                   ": must be finite, in [-1, 1]");
   command_ = map_action(t.actions, t.propeller_mapping, *model_, action, command_);
+  if (t.auto_sheet) command_.sheet_rad = 0.5 * std::abs(nav_.awa_rad);  // 0 head to wind, 90 deg running
   bool hit = false;
   for (int k = 0; k < substeps_ && !sim_.state().diverged && !hit; ++k) {
     sim_.step(command_);
@@ -166,10 +169,18 @@ void WaypointEnv::step(const float* action, float* obs, StepResult& out) {
     const RewardOutcome r =
         waypoint_reward(t.reward, d_prev, d_prev_, d_max_, static_cast<double>(s.propeller_level));
     out.reward = r.reward;
-    out.terminated = r.success || r.too_far || hit;
-    out.info.is_success = r.success && !hit;
-    out.info.collided = hit;
-    if (hit) out.reward = -1.0;  // a collision ends the episode like D > D_max
+    const auto& sec = nav_.sectors_m;
+    const LaserCollision& lc = t.laser_collision;
+    const bool laser = lc.enabled && (std::min(sec[0], sec[4]) < lc.outer_m ||
+                                      std::min({sec[1], sec[2], sec[3]}) < lc.inner_m);
+    const double bearing = std::atan2(waypoint_.y(), waypoint_.x());
+    const double off_line = std::abs(-std::sin(bearing) * s.eta[0] + std::cos(bearing) * s.eta[1]);
+    const bool outside = t.lateral_limit_m > 0.0 && off_line > t.lateral_limit_m;
+    const bool success = r.success && !hit;
+    out.info.is_success = success;
+    out.info.collided = !success && (hit || laser);
+    out.terminated = success || r.too_far || hit || laser || outside;
+    if (!success && !r.too_far && (hit || laser || outside)) out.reward = -1.0;  // failures end like D > D_max
     out.info.distance_m = d_prev_;
   }
   out.truncated = !out.terminated && steps_ >= t.max_episode_steps;

@@ -12,6 +12,7 @@
 #include "core/rng.h"
 #include "core/types.h"
 #include "rl/box.h"
+#include "rl/observation.h"
 #include "rl/task.h"
 #include "sim/model/boat_model.h"
 #include "sim/sensors/ray_scanner.h"
@@ -92,6 +93,7 @@ class WaypointEnv {
   double episode_return_ = 0.0;
   Vec2 waypoint_ = Vec2::Zero();
   double d_prev_ = 0.0, d_max_ = 0.0;
+  NavValues nav_;  ///< of the latest observation
   Actuation command_;
   EnvInfo conditions_;
   ObstacleSet obstacles_;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "core/units.h"
@@ -84,6 +85,48 @@ TEST(ObstacleTask, TheBoxIsPlacedFromTheEnvRngOrLeftOut) {
   auto plain = make_env("Eboat63-v0");
   plain->reset(0, {}, obs.data(), info);
   EXPECT_EQ(plain->obstacles().size(), 0);
+}
+
+TEST(ObstacleTask, Eboat103EndsOnTheScannerRuleBeforeTheHullTouches) {
+  auto env = make_env("Eboat103-v0");
+  EXPECT_EQ(env->observation_space().dim(), 10u);
+  EXPECT_EQ(env->action_space().dim(), 3u);
+  std::vector<float> obs(10);
+  EnvInfo info;
+  StepResult r;
+  env->reset(2, box_ahead(40.0), obs.data(), info);
+  const float full_ahead[3] = {-1.0f, 0.0f, 1.0f};
+  do env->step(full_ahead, obs.data(), r);
+  while (!r.terminated && !r.truncated);
+  EXPECT_TRUE(r.terminated);
+  EXPECT_TRUE(r.info.collided);
+  EXPECT_EQ(r.reward, -1.0);
+  const double bow_to_box = 40.0 - 0.75 - 1.2447 - env->simulator().state().eta[0];
+  EXPECT_GT(bow_to_box, 0.0);   // stopped by the rule, not by contact
+  EXPECT_LT(bow_to_box, 5.5);   // within the inner sectors' 5 m
+}
+
+TEST(ObstacleTask, Eboat101SteersOnlyTrimsItselfAndKeepsToItsLane) {
+  auto env = make_env("Eboat101-v0");
+  EXPECT_EQ(env->action_space().dim(), 1u);
+  std::vector<float> obs(10);
+  EnvInfo info;
+  StepResult r;
+  ResetOptions o = box_ahead(80.0);
+  o.wind_speed_mps = 4.0;
+  o.wind_from_rad = kPi / 2;  // the starboard beam: AWA ~90 deg -> sheet ~45 deg
+  env->reset(3, o, obs.data(), info);
+  const float straight[1] = {0.0f};
+  env->step(straight, obs.data(), r);
+  env->step(straight, obs.data(), r);
+  EXPECT_NEAR(rad2deg(env->simulator().state().sheet_limit_rad), 45.0, 6.0);
+  const float hard_over[1] = {1.0f};
+  do env->step(hard_over, obs.data(), r);
+  while (!r.terminated && !r.truncated);
+  EXPECT_TRUE(r.terminated);  // out of the 5 m lane
+  EXPECT_FALSE(r.info.collided);
+  EXPECT_EQ(r.reward, -1.0);
+  EXPECT_GT(std::abs(env->simulator().state().eta[1]), 5.0);  // off the (northward) line
 }
 
 }  // namespace

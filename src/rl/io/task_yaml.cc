@@ -158,6 +158,13 @@ void read_task(YamlMap& m, TaskSpec& t) {
   }
   m.map("reset", [&](YamlMap& x) { read_reset(x, t); });
   m.map("obstacle", [&](YamlMap& x) { read_obstacle(x, t.obstacle); });
+  m.map("laser_collision", [&](YamlMap& x) {
+    t.laser_collision.enabled = true;
+    x("outer_m", t.laser_collision.outer_m, Rule::nonnegative());
+    x("inner_m", t.laser_collision.inner_m, Rule::nonnegative());
+  });
+  m("lateral_limit_m", t.lateral_limit_m, Rule::nonnegative());
+  m("auto_sheet", t.auto_sheet);
   m.map("reward", [&](YamlMap& x) { read_reward(x, t.reward); });
 }
 
