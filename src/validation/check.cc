@@ -5,28 +5,24 @@
 
 namespace brisa::validation {
 
-namespace {
-
-std::string num(double x) {
+std::string format_value(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", x);
   return buf;
 }
 
-}  // namespace
-
 Check in_range(std::string name, std::string source, double value, std::string unit, double lo, double hi) {
-  return {std::move(name), std::move(source), value, std::move(unit), "[" + num(lo) + ", " + num(hi) + "]",
+  return {std::move(name), std::move(source), value, std::move(unit), "[" + format_value(lo) + ", " + format_value(hi) + "]",
           std::isfinite(value) && value >= lo && value <= hi};
 }
 
 Check at_most(std::string name, std::string source, double value, std::string unit, double hi) {
-  return {std::move(name), std::move(source), value, std::move(unit), "<= " + num(hi),
+  return {std::move(name), std::move(source), value, std::move(unit), "<= " + format_value(hi),
           std::isfinite(value) && value <= hi};
 }
 
 Check at_least(std::string name, std::string source, double value, std::string unit, double lo) {
-  return {std::move(name), std::move(source), value, std::move(unit), ">= " + num(lo),
+  return {std::move(name), std::move(source), value, std::move(unit), ">= " + format_value(lo),
           std::isfinite(value) && value >= lo};
 }
 

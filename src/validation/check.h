@@ -16,6 +16,9 @@ struct Check {
   bool pass = false;
 };
 
+/// A number as the checks write it ("%g").
+std::string format_value(double x);
+
 Check in_range(std::string name, std::string source, double value, std::string unit, double lo, double hi);
 Check at_most(std::string name, std::string source, double value, std::string unit, double hi);
 Check at_least(std::string name, std::string source, double value, std::string unit, double lo);

@@ -14,11 +14,6 @@ namespace brisa::validation {
 
 namespace {
 
-double t_of(const Sample& s) { return s.t_s; }
-double u_of(const Sample& s) { return s.u_mps; }
-double north_of(const Sample& s) { return s.north_m; }
-double east_of(const Sample& s) { return s.east_m; }
-
 std::string level_label(int level) { return "level " + std::to_string(level); }
 
 }  // namespace
@@ -61,7 +56,7 @@ Experiment acceleration(const Context& c) {
                           "strictly increasing over levels 1-5", increasing));
   e.checks.push_back(at_most("acceleration.t95_level5", "core issue (paper Fig. 20: ~10 s)", t95[4], "s", 15.0));
   e.checks.push_back(rule("acceleration.t95_level1_longer", "core issue (paper Fig. 20: ~20 s)", t95[0], "s",
-                          "> t95 at level 5 (" + std::to_string(t95[4]) + " s)", t95[0] > t95[4]));
+                          "> t95 at level 5 (" + format_value(t95[4]) + " s)", t95[0] > t95[4]));
   e.checks.push_back(rule("acceleration.astern_slower", "core issue", u_back, "m/s",
                           "< 0 and |u| < level-5 ahead speed", u_back < 0.0 && -u_back < steady[4]));
   e.panels = {vs_t, vs_d};

@@ -38,6 +38,12 @@ struct Sample {
 
 Sample sample_of(const Simulator& sim);
 
+// Fields of a sample, for mean_after() and series().
+inline double t_of(const Sample& s) { return s.t_s; }
+inline double u_of(const Sample& s) { return s.u_mps; }
+inline double north_of(const Sample& s) { return s.north_m; }
+inline double east_of(const Sample& s) { return s.east_m; }
+
 /// Steps for duration_s, logging every period_s (and at t = 0). Stops early
 /// when the state diverges (the last sample then has the last finite state).
 std::vector<Sample> run_logged(Simulator& sim, double duration_s, double period_s, const Controller& control);

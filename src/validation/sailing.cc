@@ -14,19 +14,9 @@ namespace brisa::validation {
 
 namespace {
 
-double t_of(const Sample& s) { return s.t_s; }
-double u_of(const Sample& s) { return s.u_mps; }
 double aws_of(const Sample& s) { return s.aws_mps; }
 double abs_roll_deg(const Sample& s) { return std::abs(rad2deg(s.roll_rad)); }
 double heading_deg(const Sample& s) { return rad2deg(wrap_pi(s.heading_rad)); }
-double north_of(const Sample& s) { return s.north_m; }
-double east_of(const Sample& s) { return s.east_m; }
-
-std::string fmt(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", x);
-  return b;
-}
 
 struct SteadySail {
   double surge_mps = 0.0, aws_mps = 0.0, sheet_deg = 0.0;
@@ -126,12 +116,12 @@ Experiment tack(const Context& c) {
   for (double kn : winds) {
     const double close_hauled = close_hauled_twa(c, s, kn);  // best upwind VMG at this wind
     const TackRun r = tack_run(c, s, kn, close_hauled, 40.0, 80.0);
-    e.values.push_back({"close_hauled_twa_" + fmt(kn) + "kn", close_hauled, "deg"});
+    e.values.push_back({"close_hauled_twa_" + format_value(kn) + "kn", close_hauled, "deg"});
     if (kn == 12.0) entry_12 = r.entry_mps, tacked_12 = r.success;
-    e.values.push_back({"entry_speed_" + fmt(kn) + "kn", r.entry_mps, "m/s"});
-    e.values.push_back({"success_" + fmt(kn) + "kn", r.success ? 1.0 : 0.0, "1"});
-    hdg.series.push_back(series(fmt(kn) + " kn", r.log, t_of, heading_deg));
-    path.series.push_back(series(fmt(kn) + " kn", r.log, east_of, north_of));
+    e.values.push_back({"entry_speed_" + format_value(kn) + "kn", r.entry_mps, "m/s"});
+    e.values.push_back({"success_" + format_value(kn) + "kn", r.success ? 1.0 : 0.0, "1"});
+    hdg.series.push_back(series(format_value(kn) + " kn", r.log, t_of, heading_deg));
+    path.series.push_back(series(format_value(kn) + " kn", r.log, east_of, north_of));
   }
   // The lowest entry speed at 12 kn: tacks from closer to the wind (slower)
   // and with the helm over earlier, while the boat still gathers way.
@@ -174,9 +164,9 @@ Experiment heel(const Context& c) {
     for (const auto& q : log) m = std::max(m, abs_roll_deg(q));
     steady.push_back(mean_after(log, s.duration_s - 10.0, abs_roll_deg));
     peak.push_back(m);
-    e.values.push_back({"steady_heel_" + fmt(kn) + "kn", steady.back(), "deg"});
-    e.values.push_back({"max_heel_" + fmt(kn) + "kn", m, "deg"});
-    p.series.push_back(series(fmt(kn) + " kn", log, t_of, abs_roll_deg));
+    e.values.push_back({"steady_heel_" + format_value(kn) + "kn", steady.back(), "deg"});
+    e.values.push_back({"max_heel_" + format_value(kn) + "kn", m, "deg"});
+    p.series.push_back(series(format_value(kn) + " kn", log, t_of, abs_roll_deg));
   }
   e.checks.push_back(at_most("heel.calm", "physics (upright at rest)", steady[0], "deg", 0.1));
   e.checks.push_back(rule("heel.grows_with_wind", "validation issue (paper Fig. 24)", steady[3], "deg",
@@ -196,7 +186,7 @@ Experiment surge_vs_aws(const Context& c) {
   const std::vector<double> sheets = c.quick ? std::vector<double>{30, 60} : std::vector<double>{15, 30, 45, 60, 75, 90};
   Panel p{"Surge vs apparent wind speed", "apparent wind speed [m/s]", "surge [m/s]", "scatter", {}};
   Series mean{"mean over wind angles", {}, {}};
-  for (double a : twa) p.series.push_back({"TWA " + fmt(a), {}, {}});
+  for (double a : twa) p.series.push_back({"TWA " + format_value(a), {}, {}});
   for (double w : tws) {
     double su = 0.0, sa = 0.0;
     for (std::size_t i = 0; i < twa.size(); ++i) {
@@ -207,7 +197,7 @@ Experiment surge_vs_aws(const Context& c) {
     }
     mean.x.push_back(sa / twa.size());
     mean.y.push_back(su / twa.size());
-    e.values.push_back({"mean_surge_tws_" + fmt(w) + "mps", mean.y.back(), "m/s"});
+    e.values.push_back({"mean_surge_tws_" + format_value(w) + "mps", mean.y.back(), "m/s"});
   }
   bool increasing = true;
   for (std::size_t i = 1; i < mean.y.size(); ++i) increasing = increasing && mean.y[i] > mean.y[i - 1];
@@ -231,7 +221,7 @@ Experiment polar(const Context& c) {
   for (double kn : winds) {
     std::vector<double> twa;
     for (double a = 0; a <= 180.0; a += (a >= 20.0 && a < 60.0) ? 5.0 : 15.0) twa.push_back(a);
-    Series line{fmt(kn) + " kn", {}, {}};
+    Series line{format_value(kn) + " kn", {}, {}};
     double best = -1e9, best_twa = 0.0, vmg_up = -1e9, vmg_down = -1e9;
     for (double a : twa) {
       const SteadySail r = best_sail(c, s, kn, a, sheets, s.duration_s, 30.0);
@@ -254,7 +244,7 @@ Experiment polar(const Context& c) {
     double slowest_beyond = 1e9;
     for (std::size_t i = 0; i < twa.size(); ++i)
       if (twa[i] >= no_go) slowest_beyond = std::min(slowest_beyond, line.y[i]);
-    const std::string k = fmt(kn) + "kn";
+    const std::string k = format_value(kn) + "kn";
     e.values.push_back({"best_speed_" + k, best, "m/s"});
     e.values.push_back({"best_twa_" + k, best_twa, "deg"});
     e.values.push_back({"best_vmg_upwind_" + k, vmg_up, "m/s"});

@@ -47,13 +47,16 @@ struct EnvFigures {
 
 // Runs `python3 -m brisa.bench` on the built package; nullopt when it cannot.
 std::optional<double> python_vector_rate(double seconds, std::string& note) {
-#if defined(BRISA_PYTHON_EXE) && defined(BRISA_PYTHON_DIR)
-  const std::string cmd = std::string("PYTHONPATH='") + BRISA_PYTHON_DIR + "' '" + BRISA_PYTHON_EXE +
-                          "' -m brisa.bench --task " + kEnvTask + " --num-envs " + std::to_string(kVectorEnvs) +
-                          " --threads 2 --seconds " + std::to_string(seconds) + " 2>&1";
+  const std::string cmd = python_module_command(std::string("brisa.bench --task ") + kEnvTask + " --num-envs " +
+                                                std::to_string(kVectorEnvs) + " --threads 2 --seconds " +
+                                                std::to_string(seconds) + " 2>&1");
+  if (cmd.empty()) {
+    note = "the Python module was not built (pybind11 missing)";
+    return std::nullopt;
+  }
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) {
-    note = "could not start " BRISA_PYTHON_EXE;
+    note = "could not start the Python interpreter";
     return std::nullopt;
   }
   std::string out;
@@ -66,11 +69,6 @@ std::optional<double> python_vector_rate(double seconds, std::string& note) {
   }
   note = "python3 -m brisa.bench failed: " + out.substr(0, 300);
   return std::nullopt;
-#else
-  (void)seconds;
-  note = "the Python module was not built (pybind11 missing)";
-  return std::nullopt;
-#endif
 }
 
 EnvFigures measure_env_figures(double seconds) {

@@ -22,4 +22,13 @@ int report_input_error(const InputError& e) {
   return kBadInput;
 }
 
+std::string python_module_command(const std::string& module_args) {
+#if defined(BRISA_PYTHON_EXE) && defined(BRISA_PYTHON_DIR)
+  return std::string("PYTHONPATH='") + BRISA_PYTHON_DIR + "' '" + BRISA_PYTHON_EXE + "' -m " + module_args;
+#else
+  (void)module_args;
+  return "";
+#endif
+}
+
 }  // namespace brisa::cli

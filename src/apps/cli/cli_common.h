@@ -23,6 +23,10 @@ void print_warning(const std::string& message);
 /// Prints every diagnostic of an input error, one a line; returns kBadInput.
 int report_input_error(const InputError& e);
 
+/// Shell command running `python3 -m <module_args>` on the built package
+/// (build/python, /usr/bin/python3); "" when the Python module was not built.
+std::string python_module_command(const std::string& module_args);
+
 /// A subcommand's action, run after a successful parse; returns the exit code.
 using Action = std::function<int()>;
 

@@ -62,15 +62,10 @@ Json experiment_json(const validation::Experiment& e) {
 
 // Figures and report.md by the Python package; "" on success, else why not.
 std::string draw_figures(const std::filesystem::path& dir) {
-#if defined(BRISA_PYTHON_EXE) && defined(BRISA_PYTHON_DIR)
-  const std::string cmd = std::string("PYTHONPATH='") + BRISA_PYTHON_DIR + "' '" + BRISA_PYTHON_EXE +
-                          "' -m brisa.plots '" + dir.string() + "'";
+  const std::string cmd = python_module_command("brisa.plots '" + dir.string() + "'");
+  if (cmd.empty()) return "the Python module was not built";
   const int rc = std::system(cmd.c_str());
   return rc == 0 ? "" : "python3 -m brisa.plots failed (exit " + std::to_string(rc) + ")";
-#else
-  (void)dir;
-  return "the Python module was not built";
-#endif
 }
 
 int run_validate(const ValidateOptions& o) {

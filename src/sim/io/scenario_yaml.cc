@@ -95,26 +95,15 @@ void read_current(YamlMap& m, ScenarioCurrent& c) {
   read_deg(m, "to_deg", c.to_rad);
 }
 
-void read_waypoints(YamlMap& m, WaypointList& w) {
-  m("tolerance_m", w.tolerance_m, Rule::positive());
-  const YAML::Node* pts = m.take("points");
-  if (!pts || pts->IsNull()) return;
-  if (!pts->IsSequence()) return m.error("points", "must be a list of [north_m, east_m] pairs");
-  std::size_t i = 0;
-  for (const auto& item : *pts) {
-    double ne[2] = {0.0, 0.0};
-    const std::string path = m.path("points") + "[" + std::to_string(i++) + "]";
-    if (read_numbers(m.diagnostics(), item, path, node_line(item, m.line("points")), ne, 2))
-      w.points.emplace_back(ne[0], ne[1]);
-  }
-}
-
-// A list of [north_m, east_m] pairs at `key` (at least `min` of them).
+// A list of [north_m, east_m] pairs at `key` (at least `min` of them; with
+// min 0 an absent or null value is an empty list). False on a problem.
 bool read_points(YamlMap& m, std::string_view key, std::vector<Vec2>& out, std::size_t min) {
   const YAML::Node* pts = m.take(key);
   if (!pts) return false;
+  if (min == 0 && pts->IsNull()) return true;
   if (!pts->IsSequence() || pts->size() < min) {
-    m.error(key, "must be a list of at least " + std::to_string(min) + " [north_m, east_m] pairs");
+    m.error(key, min == 0 ? std::string("must be a list of [north_m, east_m] pairs")
+                          : "must be a list of at least " + std::to_string(min) + " [north_m, east_m] pairs");
     return false;
   }
   std::size_t i = 0;
@@ -122,10 +111,19 @@ bool read_points(YamlMap& m, std::string_view key, std::vector<Vec2>& out, std::
   for (const auto& item : *pts) {
     double ne[2] = {0.0, 0.0};
     const std::string path = m.path(key) + "[" + std::to_string(i++) + "]";
-    ok = read_numbers(m.diagnostics(), item, path, node_line(item, m.line(key)), ne, 2) && ok;
-    out.emplace_back(ne[0], ne[1]);
+    if (read_numbers(m.diagnostics(), item, path, node_line(item, m.line(key)), ne, 2))
+      out.emplace_back(ne[0], ne[1]);
+    else
+      ok = false;
   }
   return ok;
+}
+
+void read_waypoints(YamlMap& m, WaypointList& w) {
+  m("tolerance_m", w.tolerance_m, Rule::positive());
+  std::vector<Vec2> points;
+  read_points(m, "points", points, 0);
+  for (const Vec2& p : points) w.points.emplace_back(p.x(), p.y());
 }
 
 void read_motion(YamlMap& m, Motion& motion) {
