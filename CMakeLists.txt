@@ -59,9 +59,22 @@ file(GLOB_RECURSE BRISA_VALIDATION_SRC CONFIGURE_DEPENDS src/validation/*.cc)
 add_library(brisa_validation STATIC ${BRISA_VALIDATION_SRC})
 target_link_libraries(brisa_validation PUBLIC brisa_sim)
 
+# agents/ without torch: the training envs, buffers, logs, presets.
+file(GLOB BRISA_AGENTS_SRC CONFIGURE_DEPENDS src/agents/common/*.cc src/agents/io/*.cc)
+add_library(brisa_agents STATIC ${BRISA_AGENTS_SRC})
+target_link_libraries(brisa_agents PUBLIC brisa_rl PRIVATE yaml-cpp)
+
+# agents/ on libtorch (ARCHITECTURE.md §8): networks, PPO, SAC, TorchScript.
+# Few translation units: each including <torch/torch.h> costs ~20 s and ~1 GB.
+find_package(Torch REQUIRED)
+file(GLOB BRISA_LEARN_SRC CONFIGURE_DEPENDS src/agents/torch/*.cc src/agents/ppo/*.cc src/agents/sac/*.cc
+     src/agents/train.cc)
+add_library(brisa_learn STATIC ${BRISA_LEARN_SRC})
+target_link_libraries(brisa_learn PUBLIC brisa_agents ${TORCH_LIBRARIES})
+
 file(GLOB_RECURSE BRISA_CLI_SRC CONFIGURE_DEPENDS src/apps/cli/*.cc)
 add_executable(brisa ${BRISA_CLI_SRC})
-target_link_libraries(brisa PRIVATE brisa_rl brisa_validation nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(brisa PRIVATE brisa_learn brisa_validation nlohmann_json::nlohmann_json CLI11::CLI11)
 
 # Python module `brisa` (python/brisa/ + the compiled _brisa) in build/python/.
 # Configure with -DPython3_EXECUTABLE=/usr/bin/python3 (the Makefile does).
@@ -91,7 +104,7 @@ enable_testing()
 find_package(GTest REQUIRED)
 file(GLOB_RECURSE BRISA_TEST_SRC CONFIGURE_DEPENDS tests/*_test.cc)
 add_executable(brisa_tests ${BRISA_TEST_SRC})
-target_link_libraries(brisa_tests PRIVATE brisa_rl brisa_validation nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(brisa_tests PRIVATE brisa_learn brisa_validation nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(brisa_tests PRIVATE tests)
 include(GoogleTest)
 gtest_discover_tests(brisa_tests DISCOVERY_TIMEOUT 60)

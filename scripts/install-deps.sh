@@ -13,6 +13,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-dev pybind11-dev python3-numpy python3-pytest   # Python module `brisa` for /usr/bin/python3
   python3-matplotlib     # figures of `brisa validate` (brisa.plots)
+  libtorch-dev libopenblas0-pthread   # agents: PPO / SAC (OpenBLAS: ~14x faster small matmuls than reference BLAS)
+  python3-torch          # brisa.load_policy and the C++/Python policy check
 )
 
 missing=()

@@ -31,4 +31,19 @@ std::string python_module_command(const std::string& module_args) {
 #endif
 }
 
+namespace {
+std::string g_command_line;
+}
+
+void set_command_line(int argc, char** argv) {
+  g_command_line = "brisa";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool plain = a.find_first_of(" \t'\"$\\") == std::string::npos && !a.empty();
+    g_command_line += " " + (plain ? a : "'" + a + "'");
+  }
+}
+
+const std::string& command_line() { return g_command_line; }
+
 }  // namespace brisa::cli

@@ -34,5 +34,10 @@ Action add_sim_command(CLI::App& app);
 Action add_check_command(CLI::App& app);
 Action add_bench_command(CLI::App& app);
 Action add_validate_command(CLI::App& app);
+Action add_train_command(CLI::App& app);
+
+/// The command line as typed ("brisa train --env ..."), for run records.
+void set_command_line(int argc, char** argv);
+const std::string& command_line();
 
 }  // namespace brisa::cli

@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
       {"sim", add_sim_command(app)},
       {"check", add_check_command(app)},
       {"bench", add_bench_command(app)},
-      {"validate", add_validate_command(app)}};
+      {"validate", add_validate_command(app)},
+      {"train", add_train_command(app)}};
 
   const auto known = [&](const std::string& name) {
     for (const auto& c : commands)
@@ -27,10 +28,11 @@ int main(int argc, char** argv) {
     return false;
   };
   if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
-    print_error(std::string("unknown command '") + argv[1] + "' (commands: sim, check, bench, validate)");
+    print_error(std::string("unknown command '") + argv[1] + "' (commands: sim, check, bench, validate, train)");
     std::fprintf(stderr, "Run 'brisa --help' for usage.\n");
     return kUsage;
   }
+  set_command_line(argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

@@ -1,0 +1,99 @@
+#include "agents/common/logger.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <numeric>
+#include <stdexcept>
+
+namespace brisa::agents {
+
+namespace {
+
+constexpr std::size_t kWindow = 100;
+
+double mean(const std::deque<double>& v) {
+  return v.empty() ? std::nan("") : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+std::FILE* open_csv(const std::string& path, bool append) {
+  std::FILE* f = std::fopen(path.c_str(), append ? "a" : "w");
+  if (!f) throw std::runtime_error("cannot write " + path);
+  return f;
+}
+
+}  // namespace
+
+void EpisodeWindow::add(const EpisodeEnd& e) {
+  returns_.push_back(e.episode_return);
+  lengths_.push_back(e.length);
+  successes_.push_back(e.success ? 1.0 : 0.0);
+  if (returns_.size() > kWindow) returns_.pop_front(), lengths_.pop_front(), successes_.pop_front();
+  ++total_;
+}
+double EpisodeWindow::mean_return() const { return mean(returns_); }
+double EpisodeWindow::mean_length() const { return mean(lengths_); }
+double EpisodeWindow::success_rate() const { return mean(successes_); }
+
+TrainLogger::TrainLogger(const std::string& dir, const std::string& env_id, bool append, bool quiet)
+    : tty_(isatty(fileno(stderr)) != 0), quiet_(quiet) {
+  const std::string monitor = dir + "/monitor.csv", progress = dir + "/progress.csv";
+  const bool had_monitor = append && std::filesystem::exists(monitor);
+  monitor_ = open_csv(monitor, append);
+  if (!had_monitor) {
+    const auto t0 = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    std::fprintf(monitor_, "#{\"t_start\": %.3f, \"env_id\": \"%s\"}\nr,l,t,is_success\n", t0, env_id.c_str());
+  }
+  progress_ = open_csv(progress, append && std::filesystem::exists(progress));
+  if (append) columns_ = {"resumed"};  // keep the existing header
+}
+
+TrainLogger::~TrainLogger() {
+  if (monitor_) std::fclose(monitor_);
+  if (progress_) std::fclose(progress_);
+}
+
+void TrainLogger::episode(const EpisodeEnd& e, double wall_s) {
+  window_.add(e);
+  std::fprintf(monitor_, "%.6g,%d,%.3f,%d\n", e.episode_return, e.length, wall_s, e.success ? 1 : 0);
+}
+
+void TrainLogger::progress(long timesteps, long total, double wall_s, double fps, const Stats& stats) {
+  Stats row = {{"timesteps", static_cast<double>(timesteps)},
+               {"time_s", wall_s},
+               {"fps", fps},
+               {"episodes", static_cast<double>(window_.episodes())},
+               {"ep_rew_mean", window_.mean_return()},
+               {"ep_len_mean", window_.mean_length()},
+               {"success_rate", window_.success_rate()}};
+  row.insert(row.end(), stats.begin(), stats.end());
+  if (columns_.empty()) {
+    for (std::size_t i = 0; i < row.size(); ++i) std::fprintf(progress_, "%s%s", i ? "," : "", row[i].first.c_str());
+    std::fprintf(progress_, "\n");
+    for (const auto& [k, v] : row) columns_.push_back(k);
+  }
+  for (std::size_t i = 0; i < row.size(); ++i) std::fprintf(progress_, "%s%.6g", i ? "," : "", row[i].second);
+  std::fprintf(progress_, "\n");
+  std::fflush(progress_);
+  std::fflush(monitor_);
+  if (quiet_) return;
+  const double pct = 100.0 * static_cast<double>(timesteps) / static_cast<double>(std::max(1L, total));
+  if (tty_) {
+    const int width = 30, filled = static_cast<int>(pct / 100.0 * width);
+    std::fprintf(stderr, "\r[%-*s] %5.1f%% %ld/%ld steps  %.0f steps/s  return %.3f  success %.0f%%   ", width,
+                 std::string(static_cast<std::size_t>(std::clamp(filled, 0, width)), '#').c_str(), pct, timesteps,
+                 total, fps, window_.mean_return(), 100.0 * window_.success_rate());
+  } else if (wall_s - last_line_s_ >= 10.0 || timesteps >= total) {
+    std::fprintf(stderr, "train: %ld/%ld steps (%.1f%%)  %.0f steps/s  return %.3f  success %.0f%%  (%.0f s)\n",
+                 timesteps, total, pct, fps, window_.mean_return(), 100.0 * window_.success_rate(), wall_s);
+    last_line_s_ = wall_s;
+  }
+}
+
+void TrainLogger::finish() {
+  if (tty_ && !quiet_) std::fprintf(stderr, "\n");
+}
+
+}  // namespace brisa::agents

@@ -1,0 +1,62 @@
+#include "agents/train.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <stdexcept>
+#include <thread>
+
+#include "agents/algorithm.h"
+#include "agents/common/logger.h"
+#include "agents/common/train_env.h"
+
+namespace brisa::agents {
+
+TrainResult train(const TrainOptions& o, const AgentConfig& config) {
+  if (o.algo != "ppo" && o.algo != "sac") throw std::invalid_argument("algo must be ppo or sac, not '" + o.algo + "'");
+  const int num_envs = o.num_envs > 0 ? o.num_envs : config.num_envs;
+  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = o.threads > 0 ? o.threads : std::min(num_envs, hw);
+  TrainVecEnv env(train_env_factory(o.env_id, o.overrides), num_envs, threads);
+  std::filesystem::create_directories(o.out_dir);
+  const std::string checkpoint = o.out_dir + "/checkpoint.pt";
+
+  TrainLogger log(o.out_dir, o.env_id, o.resume, o.quiet);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  EpisodeSink sink = [&](const EpisodeEnd& e) { log.episode(e, elapsed()); };
+  auto algo = o.algo == "ppo" ? make_ppo(config, env, o.seed, sink) : make_sac(config, env, o.seed, sink);
+  if (o.resume) {
+    if (!std::filesystem::exists(checkpoint)) throw std::runtime_error("nothing to resume: no " + checkpoint);
+    algo->load_checkpoint(checkpoint);
+  }
+  const long every = config.checkpoint_every > 0 ? config.checkpoint_every : std::max(1L, o.total_steps / 10);
+  long next_checkpoint = (algo->timesteps() / every + 1) * every;
+  const long start_steps = algo->timesteps();
+  while (algo->timesteps() < o.total_steps) {
+    const Stats stats = algo->iterate(o.total_steps);
+    const double wall = elapsed();
+    log.progress(algo->timesteps(), o.total_steps, wall,
+                 static_cast<double>(algo->timesteps() - start_steps) / std::max(wall, 1e-9), stats);
+    if (algo->timesteps() >= next_checkpoint && algo->timesteps() < o.total_steps) {
+      algo->save_checkpoint(checkpoint);
+      next_checkpoint = (algo->timesteps() / every + 1) * every;
+    }
+  }
+  log.finish();
+  algo->save_checkpoint(checkpoint);
+  algo->export_policy(o.out_dir + "/policy.pt", o.env_id);
+
+  TrainResult r;
+  r.timesteps = algo->timesteps();
+  r.wall_s = elapsed();
+  r.episodes = log.window().episodes();
+  r.mean_return = log.window().mean_return();
+  r.mean_length = log.window().mean_length();
+  r.success_rate = log.window().success_rate();
+  r.num_envs = num_envs;
+  r.threads = threads;
+  return r;
+}
+
+}  // namespace brisa::agents

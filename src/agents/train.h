@@ -1,0 +1,39 @@
+// The training loop behind `brisa train` (docs/agents.md): builds the envs,
+// the algorithm and the logs, iterates to the step budget with periodic
+// atomic checkpoints, and writes checkpoint.pt and policy.pt at the end.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "agents/config.h"
+
+namespace brisa::agents {
+
+struct TrainOptions {
+  std::string env_id;
+  std::string algo;          ///< "ppo" | "sac"
+  long total_steps = 500000;
+  std::uint64_t seed = 0;
+  int num_envs = 0;          ///< 0: the config's
+  int threads = 0;           ///< env threads; 0: min(num_envs, hardware threads)
+  std::string overrides;     ///< task-file overrides
+  std::string out_dir;
+  bool resume = false;       ///< continue from out_dir/checkpoint.pt
+  bool quiet = false;
+};
+
+struct TrainResult {
+  long timesteps = 0;
+  double wall_s = 0.0;       ///< of this invocation
+  int episodes = 0;
+  double mean_return = 0.0;  ///< last 100 episodes
+  double mean_length = 0.0;
+  double success_rate = 0.0;
+  int num_envs = 0, threads = 0;
+};
+
+/// Throws InputError (bad env id / config) or std::runtime_error.
+TrainResult train(const TrainOptions& o, const AgentConfig& config);
+
+}  // namespace brisa::agents

@@ -1,0 +1,143 @@
+// brisa train --env ID --algo ppo|sac [--steps N] [--seed S] [--num-envs K]
+// [--config FILE|PRESET] [--out DIR] [--resume DIR]: trains PPO or SAC
+// (src/agents) and writes DIR/{monitor.csv, progress.csv, checkpoint.pt,
+// policy.pt, run.json, train.json, learning_curve.png} (docs/agents.md).
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "agents/io/agent_yaml.h"
+#include "agents/train.h"
+#include "apps/cli/cli_common.h"
+#include "apps/cli/machine_info.h"
+#include "apps/cli/output_dir.h"
+
+namespace brisa::cli {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+struct TrainArgs {
+  std::string env, algo, config, out, resume, overrides;
+  long steps = 500000;
+  std::uint64_t seed = 0;
+  int num_envs = 0, threads = 0;
+  bool quiet = false;
+  std::string command;  ///< as typed, for the records
+};
+
+// Fills what --resume DIR did not repeat from DIR/run.json.
+void merge_run_file(TrainArgs& a, const CLI::App& cmd) {
+  const std::string path = a.resume + "/run.json";
+  std::ifstream f(path);
+  if (!f) throw InputError({{path, 0, "", "", "missing: --resume needs a directory written by brisa train"}});
+  const Json r = Json::parse(f, nullptr, false);
+  if (r.is_discarded()) throw InputError({{path, 0, "", "", "not valid JSON"}});
+  auto take = [&](const char* opt, const char* key, auto& field) {
+    if (cmd.count(opt) == 0 && r.contains(key)) field = r[key].get<std::decay_t<decltype(field)>>();
+  };
+  take("--env", "env", a.env);
+  take("--algo", "algo", a.algo);
+  take("--config", "config", a.config);
+  take("--steps", "steps", a.steps);
+  take("--seed", "seed", a.seed);
+  take("--num-envs", "num_envs", a.num_envs);
+  take("--overrides", "overrides", a.overrides);
+}
+
+std::string plot_learning_curve(const std::string& dir) {
+  const std::string cmd = python_module_command("brisa.learning_curve '" + dir + "'");
+  if (cmd.empty()) return "the Python module was not built";
+  const int rc = std::system(cmd.c_str());
+  return rc == 0 ? "" : "python3 -m brisa.learning_curve failed (exit " + std::to_string(rc) + ")";
+}
+
+int run_train(TrainArgs a, const CLI::App& cmd) {
+  if (!a.resume.empty()) {
+    merge_run_file(a, cmd);
+    a.out = a.resume;
+  }
+  if (a.env.empty()) {
+    print_error("--env is required");
+    return kUsage;
+  }
+  agents::AgentConfig config;
+  if (!a.config.empty()) config = agents::load_agent_config(a.config);
+  if (a.algo.empty()) a.algo = config.algo;
+  if (a.algo.empty()) {
+    print_error("--algo is required (ppo or sac) when the config does not name one");
+    return kUsage;
+  }
+  if (!config.algo.empty() && config.algo != a.algo) {
+    print_error("--algo " + a.algo + " but " + config.file + " is a " + config.algo + " config");
+    return kUsage;
+  }
+  if (a.out.empty()) a.out = "out/train/" + a.env + "_" + a.algo;
+  const std::string out = output_dir_path(a.out).string();
+
+  agents::TrainOptions o;
+  o.env_id = a.env;
+  o.algo = a.algo;
+  o.total_steps = a.steps;
+  o.seed = a.seed;
+  o.num_envs = a.num_envs;
+  o.threads = a.threads;
+  o.overrides = a.overrides;
+  o.out_dir = out;
+  o.resume = !a.resume.empty();
+  o.quiet = a.quiet;
+  std::filesystem::create_directories(out);
+  if (!o.resume) {
+    Json run = {{"env", a.env}, {"algo", a.algo}, {"config", a.config}, {"steps", a.steps}, {"seed", a.seed},
+                {"num_envs", a.num_envs}, {"overrides", a.overrides}, {"command", a.command}};
+    write_text_file(out + "/run.json", run.dump(2) + "\n");
+  }
+  std::fprintf(stderr, "train: %s on %s, %ld steps, seed %llu -> %s\n", a.algo.c_str(), a.env.c_str(), a.steps,
+               static_cast<unsigned long long>(a.seed), out.c_str());
+  const agents::TrainResult r = agents::train(o, config);
+
+  const MachineInfo m = machine_info();
+  Json j = {{"command", a.command}, {"env", a.env}, {"algo", a.algo}, {"config", a.config}, {"seed", a.seed},
+            {"steps", r.timesteps}, {"wall_s", r.wall_s}, {"resumed", o.resume}, {"num_envs", r.num_envs},
+            {"threads", r.threads}, {"machine", {{"cpu", m.cpu}, {"cores", m.cores}}}, {"brisa", BRISA_VERSION},
+            {"train_episodes", r.episodes}, {"train_mean_return_last100", r.mean_return},
+            {"train_mean_length_last100", r.mean_length}, {"train_success_rate_last100", r.success_rate}};
+  write_text_file(out + "/train.json", j.dump(2) + "\n");
+  const std::string plot = plot_learning_curve(out);
+  if (!plot.empty()) print_warning("no learning_curve.png: " + plot);
+  std::printf("trained %s on %s: %ld steps in %.1f s (%.0f steps/s); last 100 episodes: return %.3f, success %.1f %%\n",
+              a.algo.c_str(), a.env.c_str(), r.timesteps, r.wall_s,
+              static_cast<double>(r.timesteps) / std::max(r.wall_s, 1e-9), r.mean_return, 100.0 * r.success_rate);
+  std::printf("policy: %s/policy.pt\n", out.c_str());
+  return kOk;
+}
+
+}  // namespace
+
+Action add_train_command(CLI::App& app) {
+  auto a = std::make_shared<TrainArgs>();
+  CLI::App* cmd = app.add_subcommand("train", "Train a PPO or SAC policy on a task (or CartPole-v1 / Pendulum-v1)");
+  cmd->add_option("--env", a->env, "Task id (data/tasks) or CartPole-v1 / Pendulum-v1");
+  cmd->add_option("--algo", a->algo, "ppo or sac")->check(CLI::IsMember({"ppo", "sac"}));
+  cmd->add_option("--steps", a->steps, "Env steps to train for (total, also when resuming)")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", a->seed, "Seed of the envs, the weights and the sampling");
+  cmd->add_option("--num-envs", a->num_envs, "Parallel envs (default: the config's, else 1)")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", a->threads, "Env threads (default: min(num envs, cores))")->check(CLI::PositiveNumber);
+  cmd->add_option("--config", a->config, "Agent preset: a file or a name in data/agents (e.g. ppo_paper)");
+  cmd->add_option("--overrides", a->overrides, "Task-file overrides (YAML/JSON map)");
+  cmd->add_option("--out", a->out, "Output directory (default out/train/ENV_ALGO)");
+  cmd->add_option("--resume", a->resume, "Continue the run in DIR from its checkpoint.pt");
+  cmd->add_flag("--quiet", a->quiet, "No progress output");
+  return [a, cmd] {
+    a->command = command_line();
+    return run_train(*a, *cmd);
+  };
+}
+
+}  // namespace brisa::cli

@@ -1,0 +1,95 @@
+// PPO and SAC through the Algorithm interface: a checkpoint round-trip and
+// resume gives the same next update, and the exported TorchScript policy
+// acts like the trained actor's deterministic output.
+#include "agents/algorithm.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "agents/torch/torchscript.h"
+
+namespace brisa::agents {
+namespace {
+
+AgentConfig small_config(const std::string& algo) {
+  AgentConfig c;
+  c.algo = algo;
+  c.net.pi = {16, 16};
+  c.net.critic = {16, 16};
+  c.net.activation = "relu";
+  c.ppo.n_steps = 64;
+  c.ppo.batch_size = 32;
+  c.ppo.n_epochs = 2;
+  c.sac.batch_size = 32;
+  c.sac.learning_starts = 50;
+  c.sac.buffer_size = 5000;
+  c.normalize_observations = true;
+  return c;
+}
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("brisa_test_" + name)).string();
+}
+
+std::unique_ptr<Algorithm> make(const std::string& algo, const AgentConfig& c, TrainVecEnv& env) {
+  auto sink = [](const EpisodeEnd&) {};
+  return algo == "ppo" ? make_ppo(c, env, 5, sink) : make_sac(c, env, 5, sink);
+}
+
+class ResumeTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ResumeTest, ResumingFromACheckpointGivesTheSameNextUpdate) {
+  const std::string algo = GetParam();
+  const AgentConfig c = small_config(algo);
+  const std::string ckpt = temp_path(algo + "_resume.pt");
+  const long total = 100000;
+
+  TrainVecEnv env_a(train_env_factory("Eboat63-v0"), 2, 2);
+  auto a = make(algo, c, env_a);
+  a->iterate(total);
+  a->save_checkpoint(ckpt);
+  a->iterate(total);
+  const double after_two = a->parameter_checksum();
+
+  TrainVecEnv env_b(train_env_factory("Eboat63-v0"), 2, 1);
+  auto b = make(algo, c, env_b);
+  EXPECT_NE(b->parameter_checksum(), after_two);
+  b->load_checkpoint(ckpt);
+  EXPECT_EQ(b->timesteps(), a->timesteps() - (a->timesteps() / 2));
+  b->iterate(total);
+  EXPECT_EQ(b->timesteps(), a->timesteps());
+  EXPECT_EQ(b->parameter_checksum(), after_two);  // bit-identical
+  std::filesystem::remove(ckpt);
+}
+
+INSTANTIATE_TEST_SUITE_P(Algorithms, ResumeTest, ::testing::Values("ppo", "sac"));
+
+TEST(Export, TorchScriptPolicyIsDeterministicAndInTheActionBox) {
+  for (const std::string algo : {"ppo", "sac"}) {
+    const AgentConfig c = small_config(algo);
+    TrainVecEnv env(train_env_factory("Pendulum-v1"), 1, 1);
+    auto a = make(algo, c, env);
+    a->iterate(100000);
+    const std::string path = temp_path(algo + "_policy.pt");
+    a->export_policy(path, "Pendulum-v1");
+    auto p = load_torchscript_policy(path, 3, 1);
+    std::vector<float> obs = {1.0f, 0.0f, 0.5f, -1.0f, 0.0f, -7.0f, 0.0f, 1.0f, 20.0f}, act1(3), act2(3);
+    p->act(obs.data(), 3, act1.data());
+    a->deterministic_actions(obs.data(), 3, act2.data());
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(act1[i], act2[i], 1e-6) << algo;
+    for (float x : act1) {
+      EXPECT_GE(x, -2.0f) << algo;
+      EXPECT_LE(x, 2.0f) << algo;
+    }
+    EXPECT_THROW(load_torchscript_policy(path, 4, 1), std::runtime_error);
+    EXPECT_THROW(load_torchscript_policy(path, 3, 2), std::runtime_error);
+    std::filesystem::remove(path);
+  }
+  EXPECT_THROW(load_torchscript_policy("/nonexistent/policy.pt", 3, 1), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace brisa::agents
