@@ -118,7 +118,7 @@ endforeach()
 if(TARGET _brisa)
   add_test(NAME python.pytest
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
-  set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "PYTHONPATH=${BRISA_PYTHON_DIR}" TIMEOUT 600)
+  set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "PYTHONPATH=${BRISA_PYTHON_DIR};BRISA_CLI=$<TARGET_FILE:brisa>" TIMEOUT 600)
 endif()
 
 find_package(benchmark QUIET)

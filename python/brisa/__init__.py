@@ -20,6 +20,7 @@ if "BRISA_DATA_DIR" not in _os.environ:  # an installed package carries its data
 
 from . import _brisa  # noqa: E402
 from .envs import Env, VectorEnv  # noqa: E402
+from .policy import Policy, load_policy  # noqa: E402
 from .spaces import HAVE_GYMNASIUM, Box  # noqa: E402
 
 __version__ = _brisa.__version__
@@ -60,4 +61,5 @@ def _register_gymnasium() -> None:  # pragma: no cover - needs Gymnasium
 if HAVE_GYMNASIUM:  # pragma: no cover
     _register_gymnasium()
 
-__all__ = ["Env", "VectorEnv", "Box", "make", "make_vec", "task_ids", "InputError", "HAVE_GYMNASIUM"]
+__all__ = ["Env", "VectorEnv", "Box", "make", "make_vec", "task_ids", "load_policy", "Policy", "InputError",
+           "HAVE_GYMNASIUM"]
