@@ -55,13 +55,19 @@ add_library(brisa_rl STATIC ${BRISA_RL_SRC})
 find_package(Threads REQUIRED)
 target_link_libraries(brisa_rl PUBLIC brisa_sim Threads::Threads PRIVATE yaml-cpp)
 
+# Agents: the sailing PID, evaluation, and the policy-file loader (a stub
+# here; the libtorch build replaces policy_file_stub.cc).
+file(GLOB BRISA_AGENTS_SRC CONFIGURE_DEPENDS src/agents/pid/*.cc src/agents/eval/*.cc)
+add_library(brisa_agents STATIC ${BRISA_AGENTS_SRC} src/agents/policy_file_stub.cc)
+target_link_libraries(brisa_agents PUBLIC brisa_rl)
+
 file(GLOB_RECURSE BRISA_VALIDATION_SRC CONFIGURE_DEPENDS src/validation/*.cc)
 add_library(brisa_validation STATIC ${BRISA_VALIDATION_SRC})
 target_link_libraries(brisa_validation PUBLIC brisa_sim)
 
 file(GLOB_RECURSE BRISA_CLI_SRC CONFIGURE_DEPENDS src/apps/cli/*.cc)
 add_executable(brisa ${BRISA_CLI_SRC})
-target_link_libraries(brisa PRIVATE brisa_rl brisa_validation nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(brisa PRIVATE brisa_agents brisa_validation nlohmann_json::nlohmann_json CLI11::CLI11)
 
 # Python module `brisa` (python/brisa/ + the compiled _brisa) in build/python/.
 # Configure with -DPython3_EXECUTABLE=/usr/bin/python3 (the Makefile does).
@@ -91,7 +97,7 @@ enable_testing()
 find_package(GTest REQUIRED)
 file(GLOB_RECURSE BRISA_TEST_SRC CONFIGURE_DEPENDS tests/*_test.cc)
 add_executable(brisa_tests ${BRISA_TEST_SRC})
-target_link_libraries(brisa_tests PRIVATE brisa_rl brisa_validation nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(brisa_tests PRIVATE brisa_agents brisa_validation nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(brisa_tests PRIVATE tests)
 include(GoogleTest)
 gtest_discover_tests(brisa_tests DISCOVERY_TIMEOUT 60)
