@@ -34,5 +34,6 @@ Action add_sim_command(CLI::App& app);
 Action add_check_command(CLI::App& app);
 Action add_bench_command(CLI::App& app);
 Action add_validate_command(CLI::App& app);
+Action add_eval_command(CLI::App& app);
 
 }  // namespace brisa::cli

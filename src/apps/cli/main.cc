@@ -1,5 +1,5 @@
 // brisa: command-line entry point. One file per subcommand (sim, check,
-// bench, validate); docs/cli.md describes them. Exit codes: cli_common.h.
+// bench, validate, eval); docs/cli.md describes them. Exit codes: cli_common.h.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
       {"sim", add_sim_command(app)},
       {"check", add_check_command(app)},
       {"bench", add_bench_command(app)},
-      {"validate", add_validate_command(app)}};
+      {"validate", add_validate_command(app)},
+      {"eval", add_eval_command(app)}};
 
   const auto known = [&](const std::string& name) {
     for (const auto& c : commands)
@@ -27,7 +28,7 @@ int main(int argc, char** argv) {
     return false;
   };
   if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
-    print_error(std::string("unknown command '") + argv[1] + "' (commands: sim, check, bench, validate)");
+    print_error(std::string("unknown command '") + argv[1] + "' (commands: sim, check, bench, validate, eval)");
     std::fprintf(stderr, "Run 'brisa --help' for usage.\n");
     return kUsage;
   }

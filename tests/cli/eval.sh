@@ -1,0 +1,48 @@
+# `brisa eval`: --json prints one JSON object with the documented keys, the
+# figures do not depend on --threads, the table, and the exit codes.
+source "$(dirname "$0")/testlib.bash" "$@"
+
+expect_rc 0 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 6 --seed 5 --json --threads 1
+cp "$OUT" "$TMP/t1.json"
+[ "$(wc -l <"$OUT")" -eq 1 ] || fail "eval --json: more than one line: $(head -c 400 "$OUT")"
+expect_rc 0 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 6 --seed 5 --json --threads 2
+cp "$OUT" "$TMP/t2.json"
+$PY - "$TMP/t1.json" "$TMP/t2.json" <<'PYEOF' || fail "eval --json: $(head -c 600 "$TMP/t1.json")"
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+bad = [k for k in ("env", "policy", "episodes", "seed", "success_rate", "mean_return", "mean_length",
+                   "median_length", "propeller_usage", "success_by_sector", "episodes_by_sector") if k not in a]
+sectors = ("upwind", "close", "beam", "broad", "downwind")
+bad += ["success_by_sector." + s for s in sectors if s not in a.get("success_by_sector", {})]
+bad += ["episodes_by_sector." + s for s in sectors if s not in a.get("episodes_by_sector", {})]
+if a.get("env") != "Eboat62-v0" or a.get("policy") != "pid" or a.get("episodes") != 6 or a.get("seed") != 5:
+    bad.append("env/policy/episodes/seed echoed")
+if sum(a.get("episodes_by_sector", {}).values()) != 6: bad.append("episodes_by_sector sums to 6")
+if a.get("propeller_usage") != 0: bad.append("propeller_usage 0 without a propeller")
+if not 0 <= a.get("success_rate", -1) <= 1: bad.append("success_rate in [0, 1]")
+for k in ("success_rate", "mean_return", "mean_length", "median_length", "success_by_sector", "episodes_by_sector"):
+    if a.get(k) != b.get(k): bad.append(k + " differs between --threads 1 and 2")
+if bad: print("\n".join(bad))
+sys.exit(1 if bad else 0)
+PYEOF
+
+expect_rc 0 "$BRISA" eval --env Eboat63-v0 --policy pid --episodes 3
+expect_in "$OUT" "success rate"
+expect_in "$OUT" "propeller usage"
+expect_in "$OUT" "downwind"
+
+expect_rc 3 "$BRISA" eval --env Eboat99-v0 --policy pid --episodes 2      # unknown task id
+expect_in "$ERR" "brisa: error: "
+expect_in "$ERR" "unknown task id"
+expect_rc 3 "$BRISA" eval --env Eboat62-v0 --policy "$TMP/none.pt"        # no such policy file
+expect_rc 2 "$BRISA" eval --env Eboat62-v0                                # --policy missing
+expect_rc 2 "$BRISA" eval --policy pid                                    # --env missing
+expect_rc 2 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 0
+expect_rc 2 "$BRISA" eval --env Eboat62-v0 --policy pid --seed -1
+expect_rc 2 "$BRISA" eval --env Eboat62-v0 --policy pid --threads 0
+expect_rc 2 "$BRISA" eval --env Eboat62-v0 --policy pid --bogus
+touch "$TMP/policy.pt"   # not a policy (and the stub build loads none): an error, not a crash
+run "$BRISA" eval --env Eboat62-v0 --policy "$TMP/policy.pt" --episodes 2
+[ "$RC" -eq 1 ] || [ "$RC" -eq 3 ] || fail "empty policy file: exit $RC, expected 1 or 3"
+expect_in "$ERR" "brisa: error: "
+finish
