@@ -44,7 +44,7 @@ double SailingPid::navigate(const NavInput& in, double heading, double beta, dou
     const double need = in.surge_mps >= p_.tack_min_surge_mps ? p_.overstand_tack_m : p_.overstand_gybe_m;
     if (s * beta >= beat || (past > 0.0 && (in.distance_m * std::sin(past) >= need || past > kPi / 2)))
       m.beating = false;
-    else if (s * cross < -p_.tack_half_width_m)
+    else if (s * cross < -p_.tack_half_width_m && past < 0.0)  // (at the layline: wait for the overstand)
       m.tack_side = -s;
     else if (lim_.max_distance_m > 0.0 && in.distance_m > lim_.max_distance_m - p_.distance_guard_m &&
              std::cos(s * beat - beta) < 0.0)
