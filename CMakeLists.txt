@@ -59,8 +59,10 @@ file(GLOB_RECURSE BRISA_VALIDATION_SRC CONFIGURE_DEPENDS src/validation/*.cc)
 add_library(brisa_validation STATIC ${BRISA_VALIDATION_SRC})
 target_link_libraries(brisa_validation PUBLIC brisa_sim)
 
-# agents/ without torch: the training envs, buffers, logs, presets.
-file(GLOB BRISA_AGENTS_SRC CONFIGURE_DEPENDS src/agents/common/*.cc src/agents/io/*.cc)
+# agents/ without torch: the sailing PID, evaluation, the training envs,
+# buffers, logs and presets.
+file(GLOB BRISA_AGENTS_SRC CONFIGURE_DEPENDS src/agents/pid/*.cc src/agents/eval/*.cc src/agents/common/*.cc
+     src/agents/io/*.cc)
 add_library(brisa_agents STATIC ${BRISA_AGENTS_SRC})
 target_link_libraries(brisa_agents PUBLIC brisa_rl PRIVATE yaml-cpp)
 

@@ -30,7 +30,7 @@ def test_load_policy_reads_the_metadata_and_maps_into_the_action_box(trained):
     a = p(obs)
     assert a.shape == (64, 3) and a.dtype == np.float32
     assert np.all(a >= -1) and np.all(a <= 1)
-    assert np.array_equal(p(obs[3]), a[3])
+    assert np.allclose(p(obs[3]), a[3], atol=1e-6)  # one row vs a batch: BLAS rounding may differ
     with pytest.raises(ValueError, match="expected"):
         p(np.zeros(4, np.float32))
 
@@ -42,19 +42,23 @@ def test_python_torch_and_cpp_give_the_same_episodes(trained):
     r = subprocess.run([CLI, "eval", "--env", "Eboat63-v0", "--policy", str(trained), "--episodes", str(episodes),
                         "--seed", str(seed), "--json"], check=True, capture_output=True, text=True)
     cpp = json.loads(r.stdout)
+    # brisa eval runs these 4 episodes as one batch of 4 envs (episode j
+    # reset with seed + j; an ended env's row keeps its last observation).
+    # The same batches here: BLAS rounding depends on the batch shape.
     p = brisa.load_policy(str(trained))
-    env = brisa.make("Eboat63-v0")
-    returns, lengths = [], []
-    for j in range(episodes):  # brisa eval resets episode j with seed + j
-        obs, _ = env.reset(seed=seed + j)
-        total, n = 0.0, 0
-        while True:
-            obs, reward, terminated, truncated, _ = env.step(p(obs))
-            total += reward
-            n += 1
+    envs = [brisa.make("Eboat63-v0") for _ in range(episodes)]
+    obs = np.stack([e.reset(seed=seed + j)[0] for j, e in enumerate(envs)])
+    running = [True] * episodes
+    returns, lengths = [0.0] * episodes, [0] * episodes
+    while any(running):
+        actions = p(obs)
+        for j, e in enumerate(envs):
+            if not running[j]:
+                continue
+            obs[j], _, terminated, truncated, info = e.step(actions[j])
+            lengths[j] += 1
             if terminated or truncated:
-                break
-        returns.append(total)
-        lengths.append(n)
+                running[j] = False
+                returns[j] = info["episode"]["r"]  # the C++ double sum, as brisa eval reports it
     assert cpp["mean_length"] == pytest.approx(np.mean(lengths), abs=1e-12)
-    assert cpp["mean_return"] == pytest.approx(np.mean(returns), abs=1e-9)
+    assert cpp["mean_return"] == pytest.approx(np.mean(returns), abs=1e-12)
