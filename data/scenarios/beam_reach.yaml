@@ -1,8 +1,8 @@
 # The demo (`make demo`): the E-Boat starts on a beam reach in 12 kn of wind
 # from the west with a small JONSWAP sea, heading north, with a few light
 # open-loop rudder commands. Open loop, the weather helm of the eased sail
-# rounds the boat up toward close-hauled (about 320 deg) and it slows; a
-# heading controller (`controller: pid`) comes with the agents work.
+# rounds the boat up toward close-hauled (about 320 deg) and it slows; the
+# sailing PID (`controller: {type: pid}`) steers: see pid_triangle.yaml.
 # Reference: docs/scenarios.md.
 version: 1
 name: beam reach, 12 kn, small sea

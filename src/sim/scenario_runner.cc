@@ -6,6 +6,10 @@
 #include <stdexcept>
 
 #include "core/rng.h"
+#include "core/rotation.h"
+#include "core/units.h"
+#include "sim/sensors/speed_log.h"
+#include "sim/sensors/wind_sensor.h"
 
 namespace brisa {
 
@@ -30,13 +34,20 @@ Scenario with_seed(Scenario s, std::uint64_t seed) {
   return s;
 }
 
-ScenarioRunner::ScenarioRunner(const Scenario& s, const BoatModel& m)
+ScenarioRunner::ScenarioRunner(const Scenario& s, const BoatModel& m, WaypointController controller)
     : scenario_(s),
       sim_(m, make_world(s, m.gravity), s.dt_s),
       sensors_(m, s.origin_lat_deg, s.origin_lon_deg),
       obstacles_(s.obstacles) {
-  if (s.controller.type != ControllerType::scripted)
-    throw std::invalid_argument("only the scripted controller is supported");
+  if (s.controller.type == ControllerType::policy)
+    throw std::invalid_argument("controller 'policy' is not supported yet");
+  if (s.controller.type == ControllerType::pid) {
+    if (!controller) throw std::invalid_argument("controller 'pid' needs a waypoint controller to run it");
+    if (s.waypoints.points.empty()) throw std::invalid_argument("controller 'pid' needs waypoints");
+    if (!(s.controller.period_s > 0.0)) throw std::invalid_argument("controller.period_s must be > 0");
+    controller_ = std::move(controller);
+    controller_steps_ = std::max<std::int64_t>(1, step_index(s.controller.period_s, s.dt_s));
+  }
   if (!(s.dt_s > 0.0) || !(s.duration_s > 0.0) || !(s.output.log_period_s > 0.0))
     throw std::invalid_argument("dt_s, duration_s and output.log_period_s must be > 0");
   sim_.reset(initial_state(m, s.start, s.seed));
@@ -77,6 +88,31 @@ void ScenarioRunner::apply_due(std::int64_t k) {
       w.current.set_to(current_speed_mps_, current_to_rad_);
     }
   }
+}
+
+// The waypoint controller, once per control period, from the state at step k.
+void ScenarioRunner::apply_controller(std::int64_t k) {
+  if (!controller_ || k % controller_steps_ != 0) return;
+  const auto& wp = scenario_.waypoints.points;
+  if (next_waypoint_ >= wp.size()) {  // done: rudder centred, sheet let go
+    command_ = Actuation{0.0, deg2rad(sim_.model().params.boom.max_angle_deg), 0};
+    return;
+  }
+  const BoatState& s = sim_.state();
+  const World& w = sim_.world();
+  const Mat3 R = rzyx(s.eta[3], s.eta[4], s.eta[5]);
+  ControllerInput in;
+  in.t_s = static_cast<double>(k) * scenario_.dt_s;
+  in.waypoint = static_cast<int>(next_waypoint_);
+  const double dn = wp[next_waypoint_].first - s.eta[0], de = wp[next_waypoint_].second - s.eta[1];
+  in.distance_m = std::hypot(dn, de);
+  in.bearing_rad = in.distance_m > 0.0 ? wrap_pi(std::atan2(de, dn) - s.eta[5]) : 0.0;
+  in.surge_mps = surge_through_water(w, s, R);
+  const ApparentWind a = apparent_wind_at(w, s, R, sim_.model().params.sensors.wind_sensor_m);
+  in.aws_mps = a.speed_mps;
+  in.awa_rad = a.angle_rad;
+  in.heading_rad = s.eta[5];
+  command_ = controller_(in);
 }
 
 // Waypoints are taken in order; several can be reached at the same instant.
@@ -145,6 +181,7 @@ const RunStats& ScenarioRunner::run(const RowSink& sink) {
   for (;; ++k) {
     apply_due(k);
     update_waypoints();
+    apply_controller(k);
     if (k >= row_step) {
       sink(sample(k), sim_.data());
       ++stats_.rows;

@@ -48,15 +48,36 @@ struct RunStats {
   TrajectorySample final;       ///< the last state (the last finite one if diverged)
 };
 
+/// What a waypoint controller sees once per control period: true
+/// (noise-free) navigation values toward the current waypoint, as the RL
+/// tasks observe them (docs/tasks.md).
+struct ControllerInput {
+  double t_s = 0.0;
+  int waypoint = 0;          ///< index of the current waypoint (a new one: a new leg)
+  double distance_m = 0.0;   ///< horizontal distance to it
+  double bearing_rad = 0.0;  ///< its bearing - heading, + = to starboard
+  double surge_mps = 0.0;    ///< through the water
+  double aws_mps = 0.0;      ///< apparent wind at the wind sensor
+  double awa_rad = 0.0;      ///< 0 = head to wind, + = from starboard
+  double heading_rad = 0.0;  ///< compass
+};
+
+/// A waypoint controller (controller.type: pid): the agents layer provides
+/// it (the CLI wires the sailing PID in), so sim does not depend on agents.
+using WaypointController = std::function<Actuation(const ControllerInput&)>;
+
 class ScenarioRunner {
  public:
   /// Called for every scheduled row with the sample and the refreshed StepData.
   using RowSink = std::function<void(const TrajectorySample&, const StepData&)>;
 
   /// The model must outlive the runner. Throws std::invalid_argument for a
-  /// scenario the runner cannot execute (controller other than scripted,
-  /// wave parameters make_wave_field rejects).
-  ScenarioRunner(const Scenario& s, const BoatModel& m);
+  /// scenario the runner cannot execute (controller policy, controller pid
+  /// without a `controller` to run it, wave parameters make_wave_field
+  /// rejects). The controller is called every controller.period_s while a
+  /// waypoint is left; after the last one the rudder is centred and the
+  /// sheet let go.
+  ScenarioRunner(const Scenario& s, const BoatModel& m, WaypointController controller = {});
 
   /// Runs for the scenario's duration, or until the state diverges. Once.
   const RunStats& run(const RowSink& sink);
@@ -67,6 +88,7 @@ class ScenarioRunner {
 
  private:
   void apply_due(std::int64_t k);
+  void apply_controller(std::int64_t k);
   void update_waypoints();
   void update_sensors();
   TrajectorySample sample(std::int64_t k);
@@ -79,6 +101,8 @@ class ScenarioRunner {
   std::size_t next_command_ = 0, next_event_ = 0;
   Actuation command_;
   std::optional<double> heading_ref_rad_;  ///< autopilot engaged (scripted heading_deg)
+  WaypointController controller_;          ///< controller.type: pid
+  std::int64_t controller_steps_ = 1;      ///< physics steps per control period
   double wind_speed_mps_ = 0.0, wind_from_rad_ = 0.0;
   double current_speed_mps_ = 0.0, current_to_rad_ = 0.0;
   std::size_t next_waypoint_ = 0;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -223,6 +224,54 @@ TEST(ScenarioRunner, WaypointsAreCountedInOrder) {
   s.waypoints.points = {{10.0, 0.0}, {5.0, 0.0}};  // the second is behind once the first is reached
   run_rows(s, &st);
   EXPECT_EQ(st.waypoints_reached, 1);
+}
+
+TEST(ScenarioRunner, AWaypointControllerRunsEveryPeriodUntilTheLastWaypoint) {
+  Scenario s = base_scenario(12.0);
+  s.output.log_period_s = 0.5;
+  s.controller.type = ControllerType::pid;
+  s.controller.period_s = 2.0;
+  s.wind.speed_mps = 4.0;
+  s.wind.from_rad = deg2rad(90.0);
+  s.start.heading_rad = 0.0;
+  s.waypoints.tolerance_m = 2.0;
+  s.waypoints.points = {{0.0, 0.0}, {6.0, 0.5}};  // the first is reached at t = 0
+  std::vector<ControllerInput> calls;
+  const auto motor = [&](const ControllerInput& in) {
+    calls.push_back(in);
+    return Actuation{0.0, 0.0, 5};  // motor straight ahead
+  };
+  ScenarioRunner r(s, eboat(), motor);
+  std::vector<TrajectorySample> rows;
+  const RunStats& st = r.run([&](const TrajectorySample& x, const StepData&) { rows.push_back(x); });
+  ASSERT_GE(calls.size(), 2u);
+  EXPECT_EQ(calls[0].t_s, 0.0);
+  EXPECT_EQ(calls[1].t_s, 2.0);
+  EXPECT_EQ(calls[0].waypoint, 1);
+  EXPECT_NEAR(calls[0].distance_m, std::hypot(6.0, 0.5), 1e-6);
+  EXPECT_NEAR(calls[0].bearing_rad, std::atan2(0.5, 6.0), 1e-6);  // + = to starboard
+  EXPECT_NEAR(calls[0].awa_rad, deg2rad(90.0), 1e-2);             // at rest: the true wind, from the starboard beam
+  EXPECT_GT(calls[0].aws_mps, 2.5);                                // 4 m/s at 10 m, less at the masthead
+  EXPECT_LT(calls[0].aws_mps, 4.0);
+  EXPECT_EQ(calls[0].surge_mps, 0.0);
+  EXPECT_EQ(calls[0].heading_rad, 0.0);
+  EXPECT_EQ(rows[1].propeller, 5);
+  EXPECT_EQ(st.waypoints_reached, 2);
+  // after the last waypoint: no more calls; rudder centred, sheet let go, propeller off
+  EXPECT_EQ(calls.back().waypoint, 1);
+  EXPECT_LT(calls.back().t_s, st.simulated_s - 2.0);
+  EXPECT_EQ(rows.back().propeller, 0);
+  EXPECT_NEAR(rows.back().sheet_deg, eboat().params.boom.max_angle_deg, 1e-6);
+}
+
+TEST(ScenarioRunner, APidScenarioNeedsAController) {
+  Scenario s = base_scenario(1.0);
+  s.controller.type = ControllerType::pid;
+  s.waypoints.points = {{10.0, 0.0}};
+  EXPECT_THROW(ScenarioRunner(s, eboat()), std::invalid_argument);
+  s.controller.type = ControllerType::policy;
+  EXPECT_THROW(ScenarioRunner(s, eboat(), [](const ControllerInput&) { return Actuation{}; }),
+               std::invalid_argument);
 }
 
 TEST(ScenarioRunner, DistanceAndRollStatistics) {

@@ -91,19 +91,38 @@ int SailingPid::propeller(const NavInput& in, bool tacking, PidMemory& m) const 
 PidCommand SailingPid::step(const NavInput& in, PidMemory& m, PidTrace* trace) const {
   // True wind = apparent wind + boat velocity (leeway neglected), in the body
   // frame; twa: where it comes from, off the bow.
+  const bool first = !m.started;
+  if (first) {
+    m = PidMemory{};
+    m.started = true;
+  }
   const double tx = in.aws_mps * std::cos(in.awa_rad) - in.surge_mps;
   const double ty = in.aws_mps * std::sin(in.awa_rad);
-  const double tws = std::hypot(tx, ty);
-  const double twa = tws > 0.0 ? std::atan2(ty, tx) : 0.0;
+  double tws = std::hypot(tx, ty);
+  double twa = tws > 0.0 ? std::atan2(ty, tx) : 0.0;
+  double awa = in.awa_rad;  // for the sheet
+  if (std::isfinite(in.heading_rad) && p_.wind_filter_s > 0.0) {
+    // With a compass: low-pass the true wind in the world frame, and trim to
+    // the apparent wind it makes with the surge.
+    const double from = wrap_pi(in.heading_rad + twa);
+    if (!m.wind_filtered) {
+      m.wind_filtered = true;
+      m.wind_from_rad = from;
+      m.wind_speed_mps = tws;
+    } else {
+      const double a = 1.0 - std::exp(-lim_.period_s / p_.wind_filter_s);
+      m.wind_from_rad = wrap_pi(m.wind_from_rad + a * wrap_pi(from - m.wind_from_rad));
+      m.wind_speed_mps += a * (tws - m.wind_speed_mps);
+    }
+    tws = m.wind_speed_mps;
+    twa = wrap_pi(m.wind_from_rad - in.heading_rad);
+    awa = std::atan2(tws * std::sin(twa), tws * std::cos(twa) + in.surge_mps);
+  }
   // Wind frame: clockwise from where the true wind comes from.
   const double heading = wrap_pi(-twa);
   const double beta = wrap_pi(in.bearing_rad - twa);
   const double cross = in.distance_m * std::sin(beta);
-  if (!m.started) {
-    m = PidMemory{};
-    m.started = true;
-    m.prev_heading_rad = heading;
-  }
+  if (first) m.prev_heading_rad = heading;
   const double turn = wrap_pi(heading - m.prev_heading_rad);  // over the last period
   m.prev_heading_rad = heading;
 
@@ -161,7 +180,7 @@ PidCommand SailingPid::step(const NavInput& in, PidMemory& m, PidTrace* trace) c
     c.rudder_rad = std::clamp(u, -lim, lim);
   }
   if (p_.sternway_mps > 0.0 && in.surge_mps < -p_.sternway_mps) c.rudder_rad = -c.rudder_rad;
-  c.sheet_rad = sheet(in.awa_rad);
+  c.sheet_rad = sheet(awa);
   c.propeller = propeller(in, m.manoeuvre == Manoeuvre::tack, m);
 
   if (trace) {

@@ -13,6 +13,8 @@
 // PidMemory. step() does not allocate.
 #pragma once
 
+#include <limits>
+
 #include "core/units.h"
 
 namespace brisa::agents {
@@ -32,6 +34,7 @@ struct PidParams {
   double aim_radius_m = 3.5;                  ///< ... to pass within this distance of the waypoint [m]
   double distance_guard_m = 25.0;             ///< this close to the episode's max distance, leave a tack that leads away [m]
   double min_true_wind_mps = 0.5;             ///< below this estimate there is no no-go zone: steer at the waypoint [m/s]
+  double wind_filter_s = 10.0;                ///< time constant of the true-wind low-pass (with a compass heading only) [s]
   // Heading loop (paper Eq. 9): rudder = kp e + ki int(e) dt - kd dpsi/dt, clamped
   double heading_kp = 1.0;                    ///< [rad rudder / rad error]
   double heading_ki_per_s = 0.1;              ///< [rad rudder / (rad s)]
@@ -76,6 +79,10 @@ struct NavInput {
   double surge_mps = 0.0;    ///< through the water
   double aws_mps = 0.0;      ///< apparent wind speed
   double awa_rad = 0.0;      ///< apparent wind angle: 0 = head to wind, + = from starboard
+  /// Compass heading when the platform has one (NaN: unknown, as in the RL
+  /// tasks): the true wind direction is then low-passed in the world frame,
+  /// which removes the masthead's wave motion from the wind estimate.
+  double heading_rad = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct PidCommand {
@@ -100,6 +107,9 @@ struct PidMemory {
   int slow_steps = 0;             ///< consecutive steps below propeller_on_surge_mps
   bool propeller_on = false;
   double surge_integral = 0.0;    ///< int(u_ref - u) dt [m]
+  bool wind_filtered = false;     ///< the low-passed true wind below is set (compass heading known)
+  double wind_from_rad = 0.0;     ///< low-passed true wind: where it comes from, compass [rad]
+  double wind_speed_mps = 0.0;    ///< low-passed true wind speed [m/s]
 };
 
 /// What the controller decided on a step (tests, debugging). The wind frame

@@ -1,4 +1,5 @@
-// brisa sim SCENARIO --out DIR [--duration S] [--seed N]
+// brisa sim SCENARIO --out DIR [--duration S] [--seed N]; controller.type:
+// pid runs the agents' sailing PID at the scenario's waypoints.
 #include <CLI/CLI.hpp>
 
 #include <cinttypes>
@@ -7,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "agents/pid/sailing_pid.h"
 #include "apps/cli/cli_common.h"
 #include "apps/cli/output_dir.h"
 #include "apps/cli/summary_json.h"
@@ -28,6 +30,29 @@ struct SimOptions {
   CLI::Option* seed_option = nullptr;
 };
 
+// controller.type: pid -> the sailing PID (agents/pid, docs/agents.md), one
+// memory per leg (it forgets its tack when a waypoint is reached).
+WaypointController waypoint_controller(const Scenario& s, const BoatModel& m) {
+  if (s.controller.type != ControllerType::pid) return {};
+  agents::PidLimits lim;
+  lim.max_rudder_rad = deg2rad(m.params.rudder.max_angle_deg);
+  lim.max_sheet_rad = deg2rad(m.params.boom.max_angle_deg);
+  lim.max_propeller_level = s.controller.propeller ? m.params.propeller.max_level : 0;
+  lim.period_s = s.controller.period_s;
+  struct Leg {
+    int waypoint = -1;
+    agents::PidMemory memory;
+  };
+  auto pid = std::make_shared<const agents::SailingPid>(agents::PidParams{}, lim);
+  auto leg = std::make_shared<Leg>();
+  return [pid, leg](const ControllerInput& in) {
+    if (in.waypoint != leg->waypoint) *leg = Leg{in.waypoint, {}};
+    const agents::PidCommand c =
+        pid->step({in.distance_m, in.bearing_rad, in.surge_mps, in.aws_mps, in.awa_rad, in.heading_rad}, leg->memory);
+    return Actuation{c.rudder_rad, c.sheet_rad, c.propeller};
+  };
+}
+
 int run_sim(const SimOptions& o) {
   // 1. Everything that can be wrong with the inputs, before touching the disk.
   Scenario s = load_scenario(o.scenario);
@@ -40,7 +65,7 @@ int run_sim(const SimOptions& o) {
   const BoatModel model = load_boat(s.boat_file);
   std::unique_ptr<ScenarioRunner> runner;
   try {
-    runner = std::make_unique<ScenarioRunner>(s, model);
+    runner = std::make_unique<ScenarioRunner>(s, model, waypoint_controller(s, model));
   } catch (const std::invalid_argument& e) {
     print_error(s.file + ": " + e.what());
     return kBadInput;

@@ -54,8 +54,10 @@ enum class ControllerType { scripted, pid, policy };
 
 struct ScenarioController {
   ControllerType type = ControllerType::scripted;
-  std::vector<ScriptedCommand> commands;  ///< sorted by t_s
-  AutopilotGains autopilot;               ///< for commands with heading_rad
+  std::vector<ScriptedCommand> commands;  ///< scripted: sorted by t_s
+  AutopilotGains autopilot;               ///< scripted: for commands with heading_rad
+  double period_s = 2.0;                  ///< pid: control period (its gains are tuned for 2 s)
+  bool propeller = false;                 ///< pid: may motor when in irons or too slow
 };
 
 /// Weather change at t_s (only the given fields change).
@@ -98,8 +100,8 @@ struct Scenario {
 
 /// Parses and validates a scenario file. Throws InputError listing every
 /// problem (file:line, key path, value, rule). Keys of later issues
-/// (obstacles, controller pid/policy, wind models other than constant,
-/// waves.from_wind) are reported as "not supported yet".
+/// (controller policy, wind models other than constant, waves.from_wind)
+/// are reported as "not supported yet".
 Scenario load_scenario(const std::string& path);
 
 /// Parses a scenario from YAML text (file name used in messages only).

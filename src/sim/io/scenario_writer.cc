@@ -147,6 +147,12 @@ void emit_controller(YAML::Emitter& out, const ScenarioController& c) {
   const char* types[] = {"scripted", "pid", "policy"};
   key(out, "type");
   out << types[static_cast<int>(c.type)];
+  if (c.type == ControllerType::pid) {
+    emit_number(out, "period_s", c.period_s);
+    key(out, "propeller");
+    out << (c.propeller ? "true" : "false") << YAML::EndMap;
+    return;
+  }
   key(out, "commands");
   begin_list(out, c.commands.empty());
   for (const auto& k : c.commands) {

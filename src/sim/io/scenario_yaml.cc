@@ -199,11 +199,22 @@ void read_controller(YamlMap& m, ScenarioController& c) {
   const Words types = {"scripted", "pid", "policy"};
   const int type = read_choice(m, "type", types, 0);
   if (type < 0) return m.skip_rest();
-  if (type > 0) {
+  if (type == 2) {
     m.error("type", "controller '" + word_at(types, type) + "' is not supported yet (agents issue)");
     return m.skip_rest();
   }
+  if (type == 1) {  // the sailing PID (agents), steering at the scenario's waypoints
+    c.type = ControllerType::pid;
+    for (const char* k : {"commands", "autopilot"})
+      if (m.take(k)) m.error(k, "used only with controller.type: scripted");
+    if (m.has("period_s") && m("period_s", c.period_s, Rule::positive()) && c.period_s > 60.0)
+      m.error("period_s", "must be in (0, 60]");
+    m("propeller", c.propeller);
+    return;
+  }
   c.type = ControllerType::scripted;
+  for (const char* k : {"period_s", "propeller"})
+    if (m.take(k)) m.error(k, "used only with controller.type: pid");
   m.list("commands", [&](YamlMap& item, std::size_t) { read_command(item, c.commands); });
   m.map("autopilot", [&](YamlMap& a) {
     a("heading_gain", c.autopilot.heading_gain, Rule::nonnegative());
@@ -267,6 +278,8 @@ bool read_scenario(YamlMap& m, Scenario& s) {
   std::stable_sort(s.events.begin(), s.events.end(),
                    [](const WeatherEvent& a, const WeatherEvent& b) { return a.t_s < b.t_s; });
   m.map("output", [&](YamlMap& x) { read_output(x, s.output); });
+  if (s.controller.type == ControllerType::pid && s.waypoints.points.empty())
+    m.error("controller", "controller pid needs waypoints (waypoints.points)");
   s.waves.spectrum.seed = derive_seed(s.seed, kWaveSeedStream);
   return boat_ok;
 }

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "core/units.h"
 
@@ -203,6 +204,28 @@ TEST(SailingPid, NoPropellerWithoutOneEvenInIrons) {
   // and a boat sailing fast never motors
   PidMemory mc = sailing(90);
   for (int k = 0; k < 5; ++k) EXPECT_EQ(b.step(situation(100, 90, 90, 1.5), mc).propeller, 0);
+}
+
+TEST(SailingPid, WithACompassTheTrueWindEstimateIsLowPassed) {
+  const SailingPid pid;
+  // wind from compass 0, bow at compass 60 (60 deg clockwise of the wind), steady
+  NavInput in = situation(100, 90, 60, 1.0);
+  in.heading_rad = deg2rad(60.0);
+  PidMemory with, without;
+  PidTrace tw, to;
+  for (int k = 0; k < 3; ++k) pid.step(in, with, &tw);
+  EXPECT_NEAR(deg(tw.true_wind_angle_rad), -60.0, 1e-9);
+  EXPECT_NEAR(deg(with.wind_from_rad), 0.0, 1e-9);
+  // one step of the masthead swinging: the apparent wind 10 deg further aft
+  NavInput gust = in;
+  gust.awa_rad -= deg2rad(10.0);
+  NavInput no_compass = gust;
+  no_compass.heading_rad = std::numeric_limits<double>::quiet_NaN();
+  pid.step(gust, with, &tw);
+  pid.step(no_compass, without, &to);
+  const double raw = std::abs(deg(to.true_wind_angle_rad) + 60.0), filtered = std::abs(deg(tw.true_wind_angle_rad) + 60.0);
+  EXPECT_GT(raw, 5.0);
+  EXPECT_LT(filtered, 0.25 * raw);
 }
 
 TEST(SailingPid, StepDoesNotDependOnAnythingButItsInputsAndMemory) {

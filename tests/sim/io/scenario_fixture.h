@@ -112,6 +112,8 @@ inline void expect_same_scenario(const Scenario& a, const Scenario& b) {
     }
   }
   EXPECT_EQ(a.controller.type, b.controller.type);
+  EXPECT_EQ(a.controller.period_s, b.controller.period_s);
+  EXPECT_EQ(a.controller.propeller, b.controller.propeller);
   ASSERT_EQ(a.controller.commands.size(), b.controller.commands.size());
   for (std::size_t i = 0; i < a.controller.commands.size(); ++i) {
     const auto &x = a.controller.commands[i], &y = b.controller.commands[i];

@@ -52,6 +52,16 @@ TEST_F(ScenarioYamlResolved, ObstaclesRoundTrip) {
                              "speed_mps: 2, loop: true}}"));
 }
 
+TEST_F(ScenarioYamlResolved, PidControllerRoundTrips) {
+  const std::string text = "version: 1\nduration_s: 10\nwaypoints: {points: [[10, 0]]}\n"
+                           "controller: {type: pid, period_s: 1.5, propeller: true}\n";
+  expect_round_trip(text);
+  const std::string resolved = resolved_scenario_yaml(parse_scenario(text, file_));
+  for (const char* key : {"type: pid", "period_s: 1.5", "propeller: true"})
+    EXPECT_NE(resolved.find(key), std::string::npos) << key << "\n" << resolved;
+  EXPECT_EQ(resolved.find("commands"), std::string::npos) << resolved;
+}
+
 TEST_F(ScenarioYamlResolved, AbsoluteBoatPathRoundTrips) {
   expect_round_trip(replaced(kFullScenarioYaml, "boat: ../boats/tiny.yaml",
                              "boat: " + (dir_.path() / "boats/tiny.yaml").string()));

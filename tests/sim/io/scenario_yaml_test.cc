@@ -348,7 +348,6 @@ TEST_F(ScenarioYaml, UnsupportedModelsSayWhichIssueBringsThem) {
        "wind model 'timeseries' is not supported yet (weather issue)"},
       {"waves: {model: gerstner, from_wind: true, fetch_km: 10}", "waves.from_wind",
        "waves from the wind are not supported yet (waves issue)"},
-      {"controller: {type: pid}", "controller.type", "controller 'pid' is not supported yet (agents issue)"},
       {"controller: {type: policy, path: p.pt, task: Eboat63-v0}", "controller.type",
        "controller 'policy' is not supported yet (agents issue)"},
   };
@@ -364,6 +363,34 @@ TEST_F(ScenarioYaml, UnsupportedModelsSayWhichIssueBringsThem) {
   });
   ASSERT_EQ(fetch.size(), 1u);
   EXPECT_EQ(fetch[0].rule, "fetch_km is not supported yet (waves issue)");
+}
+
+TEST_F(ScenarioYaml, PidControllerSteersAtTheWaypoints) {
+  const Scenario d = parse(kMinimal + "waypoints: {points: [[10, 0]]}\ncontroller: {type: pid}\n");
+  EXPECT_EQ(d.controller.type, ControllerType::pid);
+  EXPECT_EQ(d.controller.period_s, 2.0);
+  EXPECT_FALSE(d.controller.propeller);
+  const Scenario s =
+      parse(kMinimal + "waypoints: {points: [[10, 0]]}\ncontroller: {type: pid, period_s: 1, propeller: true}\n");
+  EXPECT_EQ(s.controller.period_s, 1.0);
+  EXPECT_TRUE(s.controller.propeller);
+
+  const struct {
+    std::string extra, key, rule;
+  } cases[] = {
+      {"controller: {type: pid}", "controller", "controller pid needs waypoints (waypoints.points)"},
+      {"waypoints: {points: [[1, 0]]}\ncontroller: {type: pid, commands: []}", "controller.commands",
+       "used only with controller.type: scripted"},
+      {"waypoints: {points: [[1, 0]]}\ncontroller: {type: pid, period_s: 0}", "controller.period_s", "must be > 0"},
+      {"waypoints: {points: [[1, 0]]}\ncontroller: {type: pid, period_s: 90}", "controller.period_s",
+       "must be in (0, 60]"},
+      {"controller: {type: scripted, propeller: true}", "controller.propeller", "used only with controller.type: pid"},
+  };
+  for (const auto& c : cases) {
+    const Diagnostic e = only_error(kMinimal + c.extra + "\n");
+    EXPECT_EQ(e.key, c.key) << c.extra;
+    EXPECT_EQ(e.rule, c.rule) << c.extra;
+  }
 }
 
 TEST_F(ScenarioYaml, WaveKeysNeedTheGerstnerModel) {
