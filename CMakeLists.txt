@@ -61,7 +61,7 @@ target_link_libraries(brisa_validation PUBLIC brisa_sim)
 
 # agents/ without torch: the sailing PID, evaluation, the training envs,
 # buffers, logs and presets.
-file(GLOB BRISA_AGENTS_SRC CONFIGURE_DEPENDS src/agents/pid/*.cc src/agents/eval/*.cc src/agents/common/*.cc
+file(GLOB BRISA_AGENTS_SRC CONFIGURE_DEPENDS src/agents/pid/*.cc src/agents/eval/*.cc src/agents/mission/*.cc src/agents/common/*.cc
      src/agents/io/*.cc)
 add_library(brisa_agents STATIC ${BRISA_AGENTS_SRC})
 target_link_libraries(brisa_agents PUBLIC brisa_rl PRIVATE yaml-cpp)

@@ -43,5 +43,5 @@ json.dump({"policy": f"{name}.pt", "trained_by": "brisa train", "train": train,
            "eval": ev}, open(dest, "w"), indent=2)
 open(dest, "a").write("\n")
 PY
-  echo "$name: $(grep -o '"success_rate": [0-9.]*' "$run/eval.json" | head -1)"
+  "$py" -c 'import json, sys; e = json.load(open(sys.argv[1])); print("%s: success %.3f, mean return %.3f, mean length %.1f" % (sys.argv[2], e["success_rate"], e["mean_return"], e["mean_length"]))' "$run/eval.json" "$name"
 done

@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
       {"bench", add_bench_command(app)},
       {"validate", add_validate_command(app)},
       {"eval", add_eval_command(app)},
-      {"train", add_train_command(app)}};
+      {"train", add_train_command(app)},
+      {"mission", add_mission_command(app)}};
 
   const auto known = [&](const std::string& name) {
     for (const auto& c : commands)
@@ -29,7 +30,7 @@ int main(int argc, char** argv) {
     return false;
   };
   if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
-    print_error(std::string("unknown command '") + argv[1] + "' (commands: sim, check, bench, validate, eval, train)");
+    print_error(std::string("unknown command '") + argv[1] + "' (commands: sim, check, bench, validate, eval, train, mission)");
     std::fprintf(stderr, "Run 'brisa --help' for usage.\n");
     return kUsage;
   }

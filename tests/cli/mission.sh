@@ -1,0 +1,34 @@
+# brisa mission: a shortened mission (the first 2 of the 7 waypoints) with
+# the PID and the shipped PPO policy reaches both waypoints; the same seed
+# gives a byte-identical mission.json; mission.json has the issue's keys;
+# bad arguments are usage / input errors.
+source "$(dirname "$0")/testlib.bash"
+
+sed 's/^  points: .*/  points: [[0, 100], [70.71, 170.71]]/' "$ROOT/data/scenarios/seven_waypoints.yaml" > "$TMP/two.yaml"
+grep -q "points: \[\[0, 100\], \[70.71, 170.71\]\]$" "$TMP/two.yaml" || fail "could not shorten the mission"
+
+expect_rc 0 "$BRISA" mission "$TMP/two.yaml" --controllers pid,ppo --out "$TMP/a" --seed 3 --no-plots
+expect_rc 0 "$BRISA" mission "$TMP/two.yaml" --controllers pid,ppo --out "$TMP/b" --seed 3 --no-plots
+cmp -s "$TMP/a/mission.json" "$TMP/b/mission.json" || fail "same seed, different mission.json"
+cmp -s "$TMP/a/ppo.csv" "$TMP/b/ppo.csv" || fail "same seed, different ppo.csv"
+"$PY" - "$TMP/a/mission.json" <<'PY' || fail "mission.json content"
+import json, sys
+m = json.load(open(sys.argv[1]))
+assert {"scenario", "seed", "controllers"} <= set(m), m.keys()
+assert m["seed"] == 3
+for name in ("pid", "ppo"):
+    c = m["controllers"][name]
+    for k in ("waypoints_reached", "total_time_s", "leg_times_s", "distance_m", "propeller_energy_j",
+              "propeller_on_s", "time_by_point_of_sail_s", "mean_surge_by_point_of_sail_mps"):
+        assert k in c, (name, k)
+    assert c["waypoints_reached"] == 2, (name, c["waypoints_reached"], c["stop_reason"])
+    assert len(c["leg_times_s"]) == 2 and abs(sum(c["leg_times_s"]) - c["total_time_s"]) < 1e-6
+    assert c["distance_m"] >= 190, c["distance_m"]  # two ~100 m legs
+    assert abs(sum(c["time_by_point_of_sail_s"].values()) - c["total_time_s"]) < 0.05
+PY
+
+expect_rc 2 "$BRISA" mission "$TMP/two.yaml" --leg-budget-s 0
+expect_rc 3 "$BRISA" mission "$TMP/two.yaml" --controllers dqn --no-plots --out "$TMP/c"
+expect_rc 3 "$BRISA" mission "$TMP/two.yaml" --controllers policy:/nonexistent.pt --no-plots --out "$TMP/c"
+expect_rc 3 "$BRISA" mission "$TMP/missing.yaml" --no-plots --out "$TMP/c"
+finish
