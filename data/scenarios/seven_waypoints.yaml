@@ -24,6 +24,7 @@ waves:
 
 waypoints:
   tolerance_m: 5     # the tasks' success radius
+  leg_budget_s: 600  # per waypoint: a training episode (300 steps x 2 s)
   points: [[0, 100], [70.71, 170.71], [170.71, 170.71], [241.42, 100], [241.42, 0], [170.71, 70.71], [100, 0]]
 
 controller:

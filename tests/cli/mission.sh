@@ -27,6 +27,10 @@ for name in ("pid", "ppo"):
     assert abs(sum(c["time_by_point_of_sail_s"].values()) - c["total_time_s"]) < 0.05
 PY
 
+# A leg budget too short for the first 100 m ends the mission there.
+expect_rc 0 "$BRISA" mission "$TMP/two.yaml" --controllers pid --out "$TMP/short" --leg-budget-s 20 --no-plots
+"$PY" -c 'import json, sys; c = json.load(open(sys.argv[1]))["controllers"]["pid"]; assert c["waypoints_reached"] == 0 and c["stop_reason"] == "leg budget" and abs(c["total_time_s"] - 20) < 2.01, c' "$TMP/short/mission.json" || fail "leg budget"
+
 expect_rc 2 "$BRISA" mission "$TMP/two.yaml" --leg-budget-s 0
 expect_rc 3 "$BRISA" mission "$TMP/two.yaml" --controllers dqn --no-plots --out "$TMP/c"
 expect_rc 3 "$BRISA" mission "$TMP/two.yaml" --controllers policy:/nonexistent.pt --no-plots --out "$TMP/c"

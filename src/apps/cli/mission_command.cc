@@ -35,7 +35,7 @@ constexpr const char* kDefaultTask = "Eboat63-v0";  // sail + rudder + propeller
 struct MissionArgs {
   std::string scenario, controllers = "pid,ppo,sac", out = "out/mission";
   std::int64_t seed = -1;
-  double leg_budget_s = 600.0;
+  double leg_budget_s = 0.0;  ///< 0: the scenario's waypoints.leg_budget_s, else 600
   bool no_plots = false;
 };
 
@@ -122,13 +122,13 @@ int run_mission_command(const MissionArgs& a) {
 
   const std::filesystem::path dir = output_dir_path(a.out);
   std::filesystem::create_directories(dir);
-  Json j = {{"scenario", sc.file}, {"seed", sc.seed}, {"leg_budget_s", a.leg_budget_s},
+  agents::MissionOptions opt;
+  opt.leg_budget_s = a.leg_budget_s > 0 ? a.leg_budget_s : sc.waypoints.leg_budget_s > 0 ? sc.waypoints.leg_budget_s : 600.0;
+  Json j = {{"scenario", sc.file}, {"seed", sc.seed}, {"leg_budget_s", opt.leg_budget_s},
             {"waypoints_ne", sc.waypoints.points}, {"tolerance_m", sc.waypoints.tolerance_m},
             {"wind", {{"speed_mps", sc.wind.speed_mps}, {"from_deg", sc.wind.from_rad * 180.0 / 3.141592653589793}}},
             {"start_ne", {sc.start.north_m, sc.start.east_m}}};
   j["controllers"] = Json::object();
-  agents::MissionOptions opt;
-  opt.leg_budget_s = a.leg_budget_s;
   for (Controller& c : controllers) {
     const agents::MissionResult r = agents::run_mission(sc, model, *c.task, *c.policy, opt);
     j["controllers"][c.name] = result_json(c, r);
@@ -156,7 +156,7 @@ Action add_mission_command(CLI::App& app) {
   cmd->add_option("--controllers", a->controllers, "Comma list: pid, ppo, sac, policy:PATH[@TASK] (default pid,ppo,sac)");
   cmd->add_option("--out", a->out, "Output directory (default out/mission)");
   cmd->add_option("--seed", a->seed, "Scenario seed override")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--leg-budget-s", a->leg_budget_s, "Time allowed per waypoint [s] (default 600)")->check(CLI::PositiveNumber);
+  cmd->add_option("--leg-budget-s", a->leg_budget_s, "Time allowed per waypoint [s] (default: the scenario's waypoints.leg_budget_s, else 600)")->check(CLI::PositiveNumber);
   cmd->add_flag("--no-plots", a->no_plots, "Skip the figures and report (mission.json and CSVs only)");
   return [a] { return run_mission_command(*a); };
 }

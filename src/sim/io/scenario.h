@@ -38,6 +38,7 @@ struct ScenarioCurrent {
 
 struct WaypointList {
   double tolerance_m = 5.0;
+  double leg_budget_s = 0.0;  ///< > 0: time allowed per waypoint (brisa mission); 0 = none
   std::vector<std::pair<double, double>> points;  ///< (north_m, east_m)
 };
 

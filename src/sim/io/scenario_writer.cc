@@ -82,6 +82,7 @@ void emit_waypoints(YAML::Emitter& out, const WaypointList& w) {
   key(out, "waypoints");
   out << YAML::BeginMap;
   emit_number(out, "tolerance_m", w.tolerance_m);
+  emit_number(out, "leg_budget_s", w.leg_budget_s);
   key(out, "points");
   out << YAML::Flow << YAML::BeginSeq;
   for (const auto& [n, e] : w.points) {

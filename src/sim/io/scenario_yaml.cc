@@ -121,6 +121,7 @@ bool read_points(YamlMap& m, std::string_view key, std::vector<Vec2>& out, std::
 
 void read_waypoints(YamlMap& m, WaypointList& w) {
   m("tolerance_m", w.tolerance_m, Rule::positive());
+  m("leg_budget_s", w.leg_budget_s, Rule::nonnegative());
   std::vector<Vec2> points;
   read_points(m, "points", points, 0);
   for (const Vec2& p : points) w.points.emplace_back(p.x(), p.y());

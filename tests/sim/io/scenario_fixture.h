@@ -43,6 +43,7 @@ current:
 obstacles: []
 waypoints:
   tolerance_m: 4
+  leg_budget_s: 300
   points: [[0, 100], [70.71, 170.71]]
 controller:
   type: scripted

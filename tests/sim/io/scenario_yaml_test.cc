@@ -77,6 +77,7 @@ TEST_F(ScenarioYaml, FullScenarioParsesToSiValues) {
   EXPECT_EQ(s.current.speed_mps, 0.2);
   EXPECT_DOUBLE_EQ(s.current.to_rad, kPi);
   EXPECT_EQ(s.waypoints.tolerance_m, 4.0);
+  EXPECT_EQ(s.waypoints.leg_budget_s, 300.0);
   ASSERT_EQ(s.waypoints.points.size(), 2u);
   EXPECT_EQ(s.waypoints.points[1], std::make_pair(70.71, 170.71));
   EXPECT_EQ(s.controller.type, ControllerType::scripted);
@@ -193,6 +194,7 @@ TEST_F(ScenarioYaml, RuleViolations) {
       {"  steepness: 0.4", "  steepness: 1.5", "waves.steepness", "must be in [0, 1]"},
       {"  speed_mps: 0.2", "  speed_mps: -0.2", "current.speed_mps", "must be >= 0"},
       {"  tolerance_m: 4", "  tolerance_m: 0", "waypoints.tolerance_m", "must be > 0"},
+      {"  leg_budget_s: 300", "  leg_budget_s: -1", "waypoints.leg_budget_s", "must be >= 0"},
       {"rudder_deg: -20", "rudder_deg: -70", "controller.commands[1].rudder_deg", "must be in [-60, 60]"},
       {"sheet_deg: 45", "sheet_deg: 95", "controller.commands[0].sheet_deg", "must be in [0, 90]"},
       {"propeller: 3", "propeller: 6", "controller.commands[2].propeller", "must be in [-5, 5]"},
