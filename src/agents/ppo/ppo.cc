@@ -22,11 +22,6 @@ namespace brisa::agents {
 
 namespace {
 
-std::vector<int> layers_or(const std::vector<double>& v, std::vector<int> fallback) {
-  if (v.empty()) return fallback;
-  return std::vector<int>(v.begin(), v.end());
-}
-
 class Ppo final : public Algorithm {
  public:
   Ppo(const AgentConfig& c, TrainVecEnv& env, std::uint64_t seed, EpisodeSink sink)
@@ -43,7 +38,7 @@ class Ppo final : public Algorithm {
         gen_(at::make_generator<at::CPUGeneratorImpl>(seed)) {
     use_one_compute_thread();
     torch::manual_seed(seed);  // weight init
-    net_ = ActorCritic(od_, env.action_space(), layers_or(c.net.pi, {64, 64}), layers_or(c.net.critic, {64, 64}),
+    net_ = ActorCritic(od_, env.action_space(), hidden_layers(c.net.pi, {64, 64}), hidden_layers(c.net.critic, {64, 64}),
                        activation_, c_.log_std_init);
     opt_ = std::make_unique<torch::optim::Adam>(net_->parameters(),
                                                 torch::optim::AdamOptions(c_.learning_rate).eps(1e-5));
@@ -135,12 +130,7 @@ class Ppo final : public Algorithm {
     copy_out(torch::max(torch::min(head, torch::tensor(space.high)), torch::tensor(space.low)), actions);
   }
 
-  double parameter_checksum() const override {
-    torch::NoGradGuard g;
-    double s = 0.0;
-    for (const auto& p : net_->parameters()) s += (p.to(torch::kDouble) * torch::arange(p.numel(), torch::kDouble).view(p.sizes()).add(1.0).cos()).sum().item<double>();
-    return s;
-  }
+  double parameter_checksum() const override { return parameter_fingerprint(net_->parameters()); }
 
  private:
   // obs_ = normalised raw_obs_ (and the normaliser learns from it).

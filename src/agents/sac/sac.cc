@@ -27,11 +27,6 @@ namespace {
 
 constexpr long kStepsPerRound = 1000;  // env steps between progress.csv rows
 
-std::vector<int> layers_or(const std::vector<double>& v, std::vector<int> fallback) {
-  if (v.empty()) return fallback;
-  return std::vector<int>(v.begin(), v.end());
-}
-
 class Sac final : public Algorithm {
  public:
   Sac(const AgentConfig& c, TrainVecEnv& env, std::uint64_t seed, EpisodeSink sink)
@@ -49,7 +44,7 @@ class Sac final : public Algorithm {
     use_one_compute_thread();
     if (env.action_space().discrete) throw std::invalid_argument("SAC needs a continuous (Box) action space");
     torch::manual_seed(seed);
-    const auto pi = layers_or(c.net.pi, {256, 256}), qf = layers_or(c.net.critic, {256, 256});
+    const auto pi = hidden_layers(c.net.pi, {256, 256}), qf = hidden_layers(c.net.critic, {256, 256});
     actor_ = SquashedActor(od_, ad_, pi, activation_);
     for (int j = 0; j < 2; ++j) {
       q_.push_back(QNet(od_, ad_, qf, activation_));
@@ -218,15 +213,10 @@ class Sac final : public Algorithm {
   }
 
   double parameter_checksum() const override {
-    torch::NoGradGuard g;
-    double s = 0.0;
-    auto add = [&](const std::vector<torch::Tensor>& ps) {
-      for (const auto& p : ps)
-        s += (p.to(torch::kDouble) * torch::arange(p.numel(), torch::kDouble).view(p.sizes()).add(1.0).cos()).sum().item<double>();
-    };
-    add(actor_->parameters());
-    for (const auto& q : q_) add(q->parameters());
-    return s;
+    auto params = actor_->parameters();
+    for (const auto& q : q_)
+      for (const auto& p : q->parameters()) params.push_back(p);
+    return parameter_fingerprint(params);
   }
 
  private:

@@ -25,6 +25,21 @@ torch::nn::Sequential mlp_body(int in, const std::vector<int>& hidden, const std
   return s;
 }
 
+std::vector<int> hidden_layers(const std::vector<double>& widths, std::vector<int> fallback) {
+  if (widths.empty()) return fallback;
+  return std::vector<int>(widths.begin(), widths.end());
+}
+
+double parameter_fingerprint(const std::vector<torch::Tensor>& params) {
+  torch::NoGradGuard g;
+  double s = 0.0;
+  for (const auto& p : params) {
+    const auto index = torch::arange(p.numel(), torch::kDouble).view(p.sizes());
+    s += (p.to(torch::kDouble) * (index + 1.0).cos()).sum().item<double>();
+  }
+  return s;
+}
+
 std::vector<torch::nn::Linear> linear_layers(const torch::nn::Sequential& body) {
   std::vector<torch::nn::Linear> out;
   for (const auto& m : body->children())

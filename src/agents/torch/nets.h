@@ -17,6 +17,13 @@ namespace brisa::agents {
 /// libblas is OpenBLAS): at these sizes more threads only spin (docs/performance.md).
 void use_one_compute_thread();
 
+/// Hidden layer widths of a preset (`net.pi` / `net.critic`), or `fallback` when none are given.
+std::vector<int> hidden_layers(const std::vector<double>& widths, std::vector<int> fallback);
+
+/// A fingerprint of parameter values (sum of each value times cos of its
+/// index + 1): equal for bit-identical parameters (tests of resume).
+double parameter_fingerprint(const std::vector<torch::Tensor>& params);
+
 /// Linear layers with an activation after each (hidden layers only).
 torch::nn::Sequential mlp_body(int in, const std::vector<int>& hidden, const std::string& activation);
 
