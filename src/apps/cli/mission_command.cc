@@ -56,8 +56,10 @@ Controller make_controller(const std::string& spec) {
     c.policy = std::make_unique<agents::PidPolicy>(*c.task);
     return c;
   }
+  std::string shown;  // the shipped policies are named relative to the repository
   if (spec == "ppo" || spec == "sac") {
     c.name = spec;
+    shown = "data/policies/eboat63_" + spec + ".pt";
     path = data_path("policies/eboat63_" + spec + ".pt");
   } else if (spec.rfind("policy:", 0) == 0) {
     path = spec.substr(7);
@@ -68,7 +70,7 @@ Controller make_controller(const std::string& spec) {
   }
   if (!std::filesystem::is_regular_file(path))
     throw InputError({{"command line", 0, "--controllers", spec, "policy file not found: " + path}});
-  c.source = path;
+  c.source = shown.empty() ? path : shown;
   c.task = rl::load_task_spec(task_id);
   c.policy = agents::load_policy_file(path, *c.task);
   return c;
