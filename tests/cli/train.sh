@@ -1,0 +1,39 @@
+# brisa train: a short PPO run writes every output; --resume continues the
+# same run to a larger budget; a SAC run on Pendulum; bad arguments are
+# usage (2) or input (3) errors.
+source "$(dirname "$0")/testlib.bash"
+
+expect_rc 0 "$BRISA" train --env CartPole-v1 --config ppo_cartpole --steps 2048 --seed 4 --out "$TMP/ppo" --quiet
+for f in run.json monitor.csv progress.csv checkpoint.pt policy.pt train.json learning_curve.png; do
+  [ -s "$TMP/ppo/$f" ] || fail "missing $f"
+done
+expect_in "$OUT" "policy: $TMP/ppo/policy.pt"
+rows_before=$(wc -l < "$TMP/ppo/progress.csv")
+expect_rc 0 "$BRISA" train --resume "$TMP/ppo" --steps 4096 --quiet
+rows_after=$(wc -l < "$TMP/ppo/progress.csv")
+[ "$rows_after" -gt "$rows_before" ] || fail "resume appended no progress rows ($rows_before -> $rows_after)"
+"$PY" - "$TMP/ppo" <<'PY' || fail "train.json / monitor.csv"
+import json, sys
+d = sys.argv[1]
+t = json.load(open(f"{d}/train.json"))
+assert t["env"] == "CartPole-v1" and t["algo"] == "ppo" and t["resumed"] and t["steps"] >= 4096, t
+assert t["command"].startswith("brisa train --resume"), t["command"]
+run = json.load(open(f"{d}/run.json"))
+assert run["seed"] == 4 and run["config"] == "ppo_cartpole", run
+lines = open(f"{d}/monitor.csv").read().splitlines()
+assert lines[0].startswith("#{") and lines[1] == "r,l,t,is_success" and len(lines) > 10, lines[:3]
+hdr = open(f"{d}/progress.csv").readline().strip().split(",")
+for k in ("timesteps", "fps", "ep_rew_mean", "success_rate", "value_loss", "approx_kl", "clip_fraction", "entropy_loss"):
+    assert k in hdr, (k, hdr)
+PY
+
+expect_rc 0 "$BRISA" train --env Pendulum-v1 --algo sac --steps 300 --seed 1 --out "$TMP/sac" --quiet
+head -1 "$TMP/sac/progress.csv" | grep -q "critic_loss" || fail "SAC progress.csv has no critic_loss"
+
+expect_rc 2 "$BRISA" train --env CartPole-v1 --algo dqn --out "$TMP/x"
+expect_rc 2 "$BRISA" train --env CartPole-v1 --out "$TMP/x"                        # no algorithm
+expect_rc 2 "$BRISA" train --env Pendulum-v1 --algo sac --config ppo_paper --out "$TMP/x"
+expect_rc 3 "$BRISA" train --env NoSuch-v0 --algo ppo --out "$TMP/x"
+expect_rc 3 "$BRISA" train --env CartPole-v1 --config no_such_preset --out "$TMP/x"
+expect_rc 3 "$BRISA" train --resume "$TMP/nothing_here"
+finish
