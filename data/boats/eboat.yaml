@@ -261,3 +261,7 @@ sensors:
   speed_log_noise_mps: 0.02
   sensor_array_period_s: 2.0       # mission-control period (spec §6.5)
   ray_scanner_m: [0.966718, 0.0, -1.179962]   # camera_link of eboat4 (spec §1.7)
+  ray_scanner_rate_hz: 40.0        # head_hokuyo_sensor update rate (spec §7)
+  ray_scanner_noise_m: 0.01        # Gaussian range noise sigma (spec §7)
+  ray_scanner_min_range_m: 0.1     # spec §7
+  ray_scanner_max_range_m: 60.0    # spec §7; a ray that sees nothing reads this

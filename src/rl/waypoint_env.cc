@@ -33,9 +33,7 @@ WaypointEnv::WaypointEnv(std::shared_ptr<const TaskSpec> task, std::shared_ptr<c
   if (substeps_ < 1 || std::abs(substeps_ * task_->physics_dt_s - task_->control_period_s) > 1e-9)
     throw std::invalid_argument("task " + task_->id + ": control_period_s must be a multiple of physics_dt_s");
   rest_state_ = initial_state(*model_, StartPose{}, 0);
-  RayScannerConfig scan;
-  scan.mount_m = model_->params.sensors.ray_scanner_m;
-  scanner_ = RayScanner(scan);
+  scanner_ = RayScanner(ray_scanner_config(model_->params.sensors));  // the rate is unused: one scan per env step
   for (const ObsTerm& o : task_->observations)
     scans_ = scans_ || (o.kind >= ObsKind::sector_port_outer && o.kind <= ObsKind::sector_starboard_outer);
   World& w = sim_.mutable_world();

@@ -146,7 +146,9 @@ bool ScenarioRunner::check_collisions() {
 }
 
 // Sensors sample on their own clocks from every step's StepData (the forces
-// of the step's start state), with the boat's noise stream.
+// of the step's start state), with the boat's noise stream; the ray scanner
+// sees the scenario's obstacles (moving ones where they are at the state's
+// time) with its own noise stream from the scenario seed.
 void ScenarioRunner::update_sensors() {
   const Vec2* target = nullptr;
   Vec2 wp;
@@ -154,7 +156,8 @@ void ScenarioRunner::update_sensors() {
     wp = Vec2(scenario_.waypoints.points[next_waypoint_].first, scenario_.waypoints.points[next_waypoint_].second);
     target = &wp;
   }
-  sensors_.update(sim_.model(), sim_.world(), sim_.state(), sim_.data(), sim_.mutable_state().rng, target);
+  sensors_.update(sim_.model(), sim_.world(), sim_.state(), sim_.data(), sim_.mutable_state().rng, target,
+                  &obstacles_);
 }
 
 TrajectorySample ScenarioRunner::sample(std::int64_t k) {
@@ -175,7 +178,7 @@ const RunStats& ScenarioRunner::run(const RowSink& sink) {
   std::int64_t row_step = 0;
   std::int64_t k = 0;
   stats_.max_abs_roll_rad = std::abs(sim_.state().eta[3]);
-  sensors_.reset();
+  sensors_.reset(scenario_.seed);
   sim_.refresh_data();
   update_sensors();  // first samples at t = 0
   for (;; ++k) {

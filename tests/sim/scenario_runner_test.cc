@@ -161,6 +161,24 @@ TEST(ScenarioRunner, PassingHalfAMetreClearIsNoCollision) {
   EXPECT_NEAR(st.simulated_s, 30.0, 1e-9);
 }
 
+TEST(ScenarioRunner, ScanSectorsSeeTheObstaclesAndReadMaxRangeWithoutAny) {
+  Scenario s = base_scenario(2.0);
+  s.output.log_period_s = 0.5;
+  s.obstacles = {buoy(30.0, 0.0, 1.0)};  // ahead of the boat at rest, heading north
+  const double mount_x = eboat().params.sensors.ray_scanner_m.x();
+  for (const TrajectorySample& r : run_rows(s)) {
+    ASSERT_TRUE(r.sensors.scan.valid && r.sensors.scan.scanned);
+    EXPECT_NEAR(r.sensors.scan.sectors_m[2], 29.0 - mount_x - r.north_m, 0.06) << r.t_s;
+    for (const std::size_t k : {0u, 1u, 3u, 4u}) EXPECT_EQ(r.sensors.scan.sectors_m[k], 60.0);
+  }
+  s.obstacles.clear();
+  for (const TrajectorySample& r : run_rows(s)) {
+    EXPECT_TRUE(r.sensors.scan.valid);
+    EXPECT_FALSE(r.sensors.scan.scanned);  // nothing cast
+    for (const double x : r.sensors.scan.sectors_m) EXPECT_EQ(x, 60.0);
+  }
+}
+
 TEST(ScenarioRunner, DefaultsBeforeTheFirstCommand) {
   Scenario s = base_scenario(0.2);
   s.controller.commands = {command(0.1, std::nullopt, 30.0, std::nullopt)};
@@ -352,6 +370,31 @@ TEST(ScenarioRunner, WithSeedDerivesTheWaveSeedLikeTheParser) {
   EXPECT_EQ(s0.waves.spectrum.seed, s7.waves.spectrum.seed);
 }
 
+// The scanner has a noise stream of its own: an obstacle that the boat
+// sees but never touches changes the scan columns and nothing else.
+TEST(ScenarioRunner, TheScannerChangesOnlyTheScanColumns) {
+  Scenario s = wavy(4);
+  s.duration_s = 3.0;
+  s.output.log_period_s = 0.1;
+  const std::string without = run_csv(s);
+  s.obstacles = {buoy(20.0, 3.0, 1.0), buoy(25.0, -10.0, 2.0)};
+  const std::string with = run_csv(s);
+  const auto strip = [](const std::string& csv) {  // drops the last 5 fields of every line
+    std::string out;
+    std::size_t begin = 0;
+    while (begin < csv.size()) {
+      const std::size_t end = csv.find('\n', begin);
+      std::string line = csv.substr(begin, end - begin);
+      for (int k = 0; k < 5; ++k) line.resize(line.rfind(','));
+      out += line + '\n';
+      begin = end + 1;
+    }
+    return out;
+  };
+  EXPECT_EQ(strip(with), strip(without));
+  EXPECT_NE(with, without);  // the buoys are seen
+}
+
 TEST(TrajectoryCsv, HeaderAndNumberFormat) {
   const TrajectoryCsv csv(4, true);
   const std::string h = csv.header();
@@ -362,6 +405,8 @@ TEST(TrajectoryCsv, HeaderAndNumberFormat) {
             0u);
   EXPECT_NE(h.find(",strip3_force_n,"), std::string::npos);
   EXPECT_NE(h.find(",sail_X_n,sail_Y_n,sail_Z_n,sail_K_nm,sail_M_nm,sail_N_nm,"), std::string::npos);
+  const std::string scan = ",scan_port_outer_m,scan_port_m,scan_ahead_m,scan_starboard_m,scan_starboard_outer_m\n";
+  EXPECT_EQ(h.substr(h.size() - scan.size()), scan);  // last, after the force terms
   EXPECT_EQ(h.back(), '\n');
   const auto fmt = [](double x) {
     std::string s;

@@ -79,6 +79,11 @@ std::array<double, std::size(kSensorColumns)> sensor_values(const SensorReadings
           rad2deg(a[kArrayRoll])};
 }
 
+// The bow ray scanner's sector minima (latest scan), after everything else.
+constexpr const char* kScanColumns[] = {"scan_port_outer_m", "scan_port_m", "scan_ahead_m", "scan_starboard_m",
+                                        "scan_starboard_outer_m"};
+static_assert(std::size(kScanColumns) == kScanSectors);
+
 void append_int(std::string& out, long long v) {
   char buf[24];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
@@ -110,6 +115,7 @@ TrajectoryCsv::TrajectoryCsv(int n_strips, bool forces) : n_strips_(n_strips), f
   if (forces_)
     for (const auto& f : kForceColumns)
       for (const char* axis : kForceAxes) columns_.push_back(std::string(f.name) + axis);
+  for (const char* c : kScanColumns) columns_.emplace_back(c);
 }
 
 std::string TrajectoryCsv::header() const {
@@ -159,6 +165,10 @@ void TrajectoryCsv::append_row(const TrajectorySample& s, const StepData& d, std
         out += ',';
         append_number(out, (d.tau.*f.term)[a]);
       }
+  for (const double v : s.sensors.scan.sectors_m) {
+    out += ',';
+    append_number(out, v);
+  }
   out += '\n';
 }
 

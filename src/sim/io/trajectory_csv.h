@@ -33,7 +33,8 @@ void append_number(std::string& out, double x);
 class TrajectoryCsv {
  public:
   /// n_strips strip-force columns; with forces, every term of StepData.tau
-  /// as <term>_X_n, _Y_n, _Z_n, _K_nm, _M_nm, _N_nm.
+  /// as <term>_X_n, _Y_n, _Z_n, _K_nm, _M_nm, _N_nm; last, the ray scanner's
+  /// five sector minima (scan_port_outer_m ... scan_starboard_outer_m).
   TrajectoryCsv(int n_strips, bool forces);
 
   const std::vector<std::string>& columns() const { return columns_; }

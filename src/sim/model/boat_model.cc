@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "core/error.h"
 #include "core/rotation.h"
@@ -70,6 +72,12 @@ FoilCoefficients resample(const FoilTable& t) {
   return c;
 }
 
+std::string short_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
 Foil make_foil(const FoilParams& p) {
   return {0.5 * p.fluid_density_kgm3 * p.area_m2, resample(p.table)};
 }
@@ -89,6 +97,10 @@ BoatModel compile_boat_model(const BoatParams& p, const std::string& file) {
   if (2 * p.hydrostatics.strips_per_side > BoatModel::kMaxStrips)
     errs.push_back({file, 0, "hydrostatics.strips_per_side", std::to_string(p.hydrostatics.strips_per_side),
                     "must be <= " + std::to_string(BoatModel::kMaxStrips / 2)});
+  const SensorParams& sp = p.sensors;
+  if (!(sp.ray_scanner_min_range_m < sp.ray_scanner_max_range_m))
+    errs.push_back({file, 0, "sensors.ray_scanner_min_range_m", short_number(sp.ray_scanner_min_range_m),
+                    "must be < sensors.ray_scanner_max_range_m (" + short_number(sp.ray_scanner_max_range_m) + ")"});
   if (!errs.empty()) throw InputError(std::move(errs));
 
   BoatModel m;

@@ -212,7 +212,11 @@ struct SensorParams {
   double speed_log_rate_hz = 1.0;
   double speed_log_noise_mps = 0.0;
   double sensor_array_period_s = 2.0;  ///< the paper's sensor-array vector (§4.2.2)
-  Vec3 ray_scanner_m = Vec3::Zero();   ///< bow obstacle scanner (world issue)
+  Vec3 ray_scanner_m = Vec3::Zero();   ///< bow obstacle ray scanner (spec §7, docs/sensors.md)
+  double ray_scanner_rate_hz = 40.0;
+  double ray_scanner_noise_m = 0.0;    ///< sigma of the range noise
+  double ray_scanner_min_range_m = 0.1;
+  double ray_scanner_max_range_m = 60.0;  ///< also what a ray that sees nothing reports
 };
 template <class V> void visit(V& v, SensorParams& p) {
   v("wind_sensor_m", p.wind_sensor_m);
@@ -231,6 +235,10 @@ template <class V> void visit(V& v, SensorParams& p) {
   v("speed_log_noise_mps", p.speed_log_noise_mps, Rule::nonnegative());
   v("sensor_array_period_s", p.sensor_array_period_s, Rule::positive());
   v("ray_scanner_m", p.ray_scanner_m);
+  v("ray_scanner_rate_hz", p.ray_scanner_rate_hz, Rule::positive());
+  v("ray_scanner_noise_m", p.ray_scanner_noise_m, Rule::nonnegative());
+  v("ray_scanner_min_range_m", p.ray_scanner_min_range_m, Rule::nonnegative());
+  v("ray_scanner_max_range_m", p.ray_scanner_max_range_m, Rule::positive());
 }
 
 /// A whole boat file.

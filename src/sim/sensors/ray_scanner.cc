@@ -24,6 +24,16 @@ std::string ray_scanner_problem(const RayScannerConfig& c) {
   return {};
 }
 
+RayScannerConfig ray_scanner_config(const SensorParams& p) {
+  RayScannerConfig c;
+  c.mount_m = p.ray_scanner_m;
+  c.rate_hz = p.ray_scanner_rate_hz;
+  c.noise_m = p.ray_scanner_noise_m;
+  c.min_range_m = p.ray_scanner_min_range_m;
+  c.max_range_m = p.ray_scanner_max_range_m;
+  return c;
+}
+
 RayScanner::RayScanner(const RayScannerConfig& c) : config_(c), clock_(1.0 / (c.rate_hz > 0 ? c.rate_hz : 1.0)) {
   const std::string problem = ray_scanner_problem(c);
   if (!problem.empty()) throw std::invalid_argument("ray scanner: " + problem);
@@ -125,6 +135,17 @@ void RayScanner::scan(const ObstacleSet& set, const Pose2& boat, double t_s, Rng
 void RayScanner::scan(const ObstacleSet& set, const BoatState& s, const Mat3& R, Rng& rng) {
   const Vec3 p = point_position_n(s, R, config_.mount_m);
   scan(set, Vec2(p.x(), p.y()), s.eta[5], s.time_s, rng);
+}
+
+void RayScanner::clear(double t_s) {
+  std::fill(reading_.ranges_m.begin(), reading_.ranges_m.end(), config_.max_range_m);
+  std::fill(reading_.obstacle.begin(), reading_.obstacle.end(), -1);
+  reading_.sectors_m.fill(config_.max_range_m);
+  reading_.pose_valid = std::isfinite(t_s);
+  reading_.t_s = t_s;
+  reading_.valid = true;
+  reading_.fresh = true;
+  ++reading_.count;
 }
 
 bool RayScanner::update(const ObstacleSet& set, const BoatState& s, const Mat3& R, Rng& rng) {

@@ -22,14 +22,13 @@
 
 #include "core/rng.h"
 #include "core/types.h"
+#include "sim/model/params.h"
 #include "sim/sensors/readings.h"
 #include "sim/sensors/sample_clock.h"
 #include "sim/state.h"
 #include "sim/world/obstacle_set.h"
 
 namespace brisa {
-
-inline constexpr std::size_t kScanSectors = 5;
 
 /// Sample indices first..last (inclusive) whose minimum forms one sector.
 struct ScanSector {
@@ -52,6 +51,10 @@ struct RayScannerConfig {
 
 /// Empty when usable, else the first problem ("rays = 1: must be >= 2").
 std::string ray_scanner_problem(const RayScannerConfig& c);
+
+/// The boat file's scanner (sensors.ray_scanner_*: mount, rate, noise,
+/// range); rays, field of view and sectors are the originals' (spec §7).
+RayScannerConfig ray_scanner_config(const SensorParams& p);
 
 struct RayScanReading : SampleStamp {
   std::vector<double> ranges_m;  ///< per ray [m], in [min, max] range
@@ -82,6 +85,10 @@ class RayScanner {
   void scan(const ObstacleSet& set, const BoatState& s, const Mat3& R, Rng& rng);
   /// Scans when a sample is due at s.time_s (rate_hz grid); true when it did.
   bool update(const ObstacleSet& set, const BoatState& s, const Mat3& R, Rng& rng);
+  /// A sample of a world without obstacles at t_s: every ray at max range,
+  /// nothing cast and no noise drawn (what scan() of an empty set reports,
+  /// less its 121 draws).
+  void clear(double t_s);
 
  private:
   void cast(const ObstacleSet& set, int obstacle, const Frame2& fr, const Vec2& origin, double heading);

@@ -71,6 +71,19 @@ struct SensorArrayReading : SampleStamp {
   double operator[](std::size_t i) const { return values[i]; }
 };
 
+/// Sectors of the bow ray scanner (spec §7; RayScannerConfig::sectors).
+inline constexpr std::size_t kScanSectors = 5;
+
+/// The bow ray scanner's five sector minima (the full 121-ray scan of the
+/// latest sample: SensorSuite::scanner().reading()).
+struct ScanReading : SampleStamp {
+  /// [port-outer, port, ahead, starboard, starboard-outer] [m], in [min, max]
+  /// range; max range where nothing is seen (also before the first sample).
+  std::array<double, kScanSectors> sectors_m{};
+  bool scanned = false;     ///< rays were cast (false: the world has no obstacle, nothing to see)
+  bool pose_valid = true;   ///< false: non-finite pose or time, every ray at max range
+};
+
 /// Everything the suite measures.
 struct SensorReadings {
   WindSensorReading wind;
@@ -78,6 +91,7 @@ struct SensorReadings {
   ImuReading imu;
   SpeedLogReading speed_log;
   SensorArrayReading array;
+  ScanReading scan;
 };
 
 }  // namespace brisa

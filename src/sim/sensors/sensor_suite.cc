@@ -26,7 +26,8 @@ bool tick(SampleClock& clock, double t, SampleStamp& stamp) {
 SensorSuite::SensorSuite(const BoatModel& m, double origin_lat_deg, double origin_lon_deg,
                          const SensorOptions& options)
     : options_(options),
-      gps_(origin_lat_deg, origin_lon_deg, options.origin_alt_m) {
+      gps_(origin_lat_deg, origin_lon_deg, options.origin_alt_m),
+      scanner_(ray_scanner_config(m.params.sensors)) {
   const SensorParams& p = m.params.sensors;
   gps_noise_.horizontal_m = p.gps_horizontal_noise_m;
   gps_noise_.vertical_m = options.gps_vertical_noise_ratio * p.gps_horizontal_noise_m;
@@ -36,15 +37,21 @@ SensorSuite::SensorSuite(const BoatModel& m, double origin_lat_deg, double origi
   imu_clock_ = SampleClock(1.0 / p.imu_rate_hz);
   log_clock_ = SampleClock(1.0 / p.speed_log_rate_hz);
   array_clock_ = SampleClock(p.sensor_array_period_s);
+  scan_clock_ = SampleClock(1.0 / p.ray_scanner_rate_hz);
+  reset();
 }
 
-void SensorSuite::reset() {
-  for (SampleClock* c : {&wind_clock_, &gps_clock_, &imu_clock_, &log_clock_, &array_clock_}) c->reset();
+void SensorSuite::reset(std::uint64_t seed) {
+  for (SampleClock* c : {&wind_clock_, &gps_clock_, &imu_clock_, &log_clock_, &array_clock_, &scan_clock_})
+    c->reset();
   readings_ = SensorReadings{};
+  readings_.scan.sectors_m.fill(scanner_.config().max_range_m);
+  scanner_.reset();
+  scan_rng_.reseed(derive_seed(seed, kScanNoiseStream));
 }
 
 void SensorSuite::update(const BoatModel& m, const World& w, const BoatState& s, const StepData& d,
-                         Rng& rng, const Vec2* waypoint_ne) {
+                         Rng& rng, const Vec2* waypoint_ne, const ObstacleSet* obstacles) {
   const double t = s.time_s;
   SensorReadings& r = readings_;
   const bool wind = tick(wind_clock_, t, r.wind);
@@ -52,11 +59,23 @@ void SensorSuite::update(const BoatModel& m, const World& w, const BoatState& s,
   const bool imu = tick(imu_clock_, t, r.imu);
   const bool log = tick(log_clock_, t, r.speed_log);
   const bool array = tick(array_clock_, t, r.array);
-  if (!(wind || gps || imu || log || array)) return;
+  const bool scan = tick(scan_clock_, t, r.scan);
+  if (!(wind || gps || imu || log || array || scan)) return;
 
-  // fixed order: wind, GPS, IMU, speed log, then the array (no draws)
+  // fixed order: wind, GPS, IMU, speed log, then the array (no draws); the
+  // scanner draws from its own stream only
   const SensorParams& p = m.params.sensors;
   const Mat3 R = rzyx(s.eta[3], s.eta[4], s.eta[5]);
+  if (scan) {
+    const bool any = obstacles != nullptr && obstacles->size() > 0;
+    if (any)
+      scanner_.scan(*obstacles, s, R, scan_rng_);
+    else
+      scanner_.clear(t);  // nothing to see: cast nothing
+    r.scan.sectors_m = scanner_.reading().sectors_m;
+    r.scan.scanned = any;
+    r.scan.pose_valid = scanner_.reading().pose_valid;
+  }
   if (wind) sample_wind_sensor(p, w, s, R, rng, r.wind);
   if (gps) gps_.sample(p.gps_antenna_m, gps_noise_, s, R, rng, r.gps);
   if (imu) sample_imu(m, s, d.nu_dot, R, rng, r.imu);

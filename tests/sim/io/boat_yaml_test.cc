@@ -190,6 +190,56 @@ TEST(BoatYaml, CompileProblemsPointAtTheLineOfTheirKey) {
   EXPECT_EQ(d->line, line_of(text, "thrust_n"));
 }
 
+TEST(BoatYaml, BadRayScannerKeysNameTheirLineAndRule) {
+  struct Case {
+    std::string from, to, key, rule;
+  };
+  const Case cases[] = {
+      {"ray_scanner_rate_hz: 40", "ray_scanner_rate_hz: 0", "sensors.ray_scanner_rate_hz", "must be > 0"},
+      {"ray_scanner_noise_m: 0.01", "ray_scanner_noise_m: -0.01", "sensors.ray_scanner_noise_m", "must be >= 0"},
+      {"ray_scanner_min_range_m: 0.1", "ray_scanner_min_range_m: -1", "sensors.ray_scanner_min_range_m",
+       "must be >= 0"},
+      {"ray_scanner_max_range_m: 60", "ray_scanner_max_range_m: far", "sensors.ray_scanner_max_range_m",
+       "must be a number"},
+      {"ray_scanner_rate_hz: 40", "ray_scaner_rate_hz: 40", "sensors.ray_scaner_rate_hz",
+       "unknown key; did you mean 'ray_scanner_rate_hz'?"},
+  };
+  for (const auto& c : cases) {
+    const std::string text = replaced(kTinyBoatYaml, c.from, c.to);
+    const auto ds = boat_errors(text);
+    const auto d = find_key(ds, c.key);
+    ASSERT_TRUE(d) << c.to << "\n" << test::all_messages(ds);
+    EXPECT_EQ(d->rule, c.rule) << c.to;
+    EXPECT_EQ(d->file, "tiny.yaml");
+    EXPECT_EQ(d->line, line_of(text, c.to)) << c.to;
+  }
+  // a missing key points at its map
+  const std::string missing = replaced(kTinyBoatYaml, "  ray_scanner_rate_hz: 40\n", "");
+  const auto dm = find_key(boat_errors(missing), "sensors.ray_scanner_rate_hz");
+  ASSERT_TRUE(dm);
+  EXPECT_EQ(dm->rule, "missing required key");
+  EXPECT_EQ(dm->line, line_of(missing, "sensors:"));
+  // min range >= max range: found when the boat compiles, at the min key's line
+  test::TempDir dir;
+  const std::string text = replaced(kTinyBoatYaml, "ray_scanner_min_range_m: 0.1", "ray_scanner_min_range_m: 60");
+  const std::string path = dir.write("tiny.yaml", text);
+  const auto ds = diagnostics_of([&] { load_boat(path); });
+  const auto d = find_key(ds, "sensors.ray_scanner_min_range_m");
+  ASSERT_TRUE(d) << test::all_messages(ds);
+  EXPECT_EQ(d->file, path);
+  EXPECT_EQ(d->line, line_of(text, "ray_scanner_min_range_m: 60"));
+  EXPECT_EQ(d->value, "60");
+  EXPECT_EQ(d->rule, "must be < sensors.ray_scanner_max_range_m (60)");
+}
+
+TEST(BoatYaml, ShippedEboatScannerIsTheOriginals) {
+  const BoatParams p = load_boat_params(BRISA_DATA_DIR "/boats/eboat.yaml");
+  EXPECT_EQ(p.sensors.ray_scanner_rate_hz, 40.0);  // spec §7
+  EXPECT_EQ(p.sensors.ray_scanner_noise_m, 0.01);
+  EXPECT_EQ(p.sensors.ray_scanner_min_range_m, 0.1);
+  EXPECT_EQ(p.sensors.ray_scanner_max_range_m, 60.0);
+}
+
 TEST(BoatYaml, WrittenParametersReadBackIdentically) {
   const BoatParams p = parse_boat_params(kTinyBoatYaml, "tiny.yaml");
   const std::string text = boat_params_yaml(p);

@@ -91,6 +91,10 @@ sensors:
   speed_log_noise_mps: 0
   sensor_array_period_s: 2
   ray_scanner_m: [0.9, 0, 0]
+  ray_scanner_rate_hz: 40
+  ray_scanner_noise_m: 0.01
+  ray_scanner_min_range_m: 0.1
+  ray_scanner_max_range_m: 60
 )";
 
 /// 1-based line of the first occurrence of `needle` in `text` (0 if absent).
