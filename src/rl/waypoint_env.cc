@@ -100,8 +100,13 @@ void WaypointEnv::reset(std::optional<std::uint64_t> seed, const ResetOptions& o
 }
 
 // The task's box (spec §9.4) in the start -> waypoint frame; none without
-// obstacle_ahead_m. Rebuilt per episode (allocates at reset only).
+// obstacle_ahead_m; or the options' obstacles. Rebuilt per episode
+// (allocates at reset only).
 void WaypointEnv::place_obstacle(const ResetOptions& o, double bearing_rad) {
+  if (o.obstacles) {
+    obstacles_ = ObstacleSet(*o.obstacles);
+    return;
+  }
   if (!task_->obstacle.enabled || !o.obstacle_ahead_m) {
     obstacles_ = ObstacleSet();
     return;

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "core/rng.h"
 #include "core/types.h"
@@ -47,6 +48,10 @@ struct ResetOptions {
   std::optional<double> wind_speed_mps, wind_from_rad, heading_rad;
   std::optional<double> waypoint_distance_m, waypoint_bearing_rad;
   std::optional<double> obstacle_ahead_m, obstacle_lateral_m;  ///< place the task's obstacle (always there)
+  /// The episode's obstacles (world NED frame; the start is the origin)
+  /// instead of the task's: any task, the hull contact and the scanner see
+  /// them. Builds an ObstacleSet at reset (allocates); ObstacleSet rules.
+  std::optional<std::vector<Obstacle>> obstacles;
 };
 
 class WaypointEnv {

@@ -54,6 +54,32 @@ TEST(ObstacleTask, ShapesAndTheScannerSeesTheBox) {
   EXPECT_EQ(obs[9], 1.0f);
 }
 
+TEST(ObstacleTask, ResetOptionsCanGiveAnyTaskItsObstacles) {
+  ResetOptions o;
+  o.heading_rad = 0.0;
+  o.wind_speed_mps = 0.0;
+  o.obstacles = std::vector<Obstacle>{{Circle{1.0}, {30.0, 0.0, 0.0}, Fixed{}, "buoy"},
+                                      {Circle{1.0}, {20.0, -40.0, 0.0}, Fixed{}, "far"}};
+  std::vector<float> obs(10);
+  EnvInfo info;
+  auto env = make_env("Eboat93-v0");
+  env->reset(0, o, obs.data(), info);
+  ASSERT_EQ(env->obstacles().size(), 2);  // instead of the task's box
+  EXPECT_NEAR(0.5 * (obs[kAhead] + 1.0) * 60.0, 30.0 - 1.0 - 0.97, 0.1);  // buoy edge from the mount
+  auto plain = make_env("Eboat63-v0");  // a task without obstacles: the contact check sees them
+  plain->reset(0, o, obs.data(), info);
+  EXPECT_EQ(plain->obstacles().size(), 2);
+  std::vector<float> act{0.0f, 0.0f, 1.0f};  // full ahead, rudder amidships: into the buoy
+  StepResult r;
+  do plain->step(act.data(), obs.data(), r);
+  while (!r.terminated && !r.truncated);
+  EXPECT_TRUE(r.info.collided);
+  o.obstacles.reset();
+  o.obstacle_ahead_m = 40.0;
+  env->reset(0, o, obs.data(), info);
+  EXPECT_EQ(env->obstacles().size(), 1);  // the task's box again
+}
+
 TEST(ObstacleTask, DrivingStraightCollidesAndEndsTheEpisode) {
   auto env = make_env("Eboat93-v0");
   const StepResult r = run(*env, box_ahead(40.0), false);
