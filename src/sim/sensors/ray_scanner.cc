@@ -110,11 +110,12 @@ void RayScanner::scan(const ObstacleSet& set, const Vec2& origin_ne, double head
     set.for_each_within(origin_ne, config_.max_range_m, t_s,
                         [&](int i, const Frame2& fr) { cast(set, i, fr, origin_ne, heading_rad); });
   }
+  const bool every_ray = !config_.noise_on_hits_only;
   for (int k = 0; k < n; ++k) {
-    const double z = rng.normal();  // always, in ray order (fixed stream use)
-    reading_.ranges_m[k] = reading_.obstacle[k] < 0
-                               ? config_.max_range_m
-                               : std::clamp(best_[k] + config_.noise_m * z, config_.min_range_m, config_.max_range_m);
+    const bool hit = reading_.obstacle[k] >= 0;
+    const double z = hit || every_ray ? rng.normal() : 0.0;  // in ray order (fixed stream use)
+    reading_.ranges_m[k] =
+        hit ? std::clamp(best_[k] + config_.noise_m * z, config_.min_range_m, config_.max_range_m) : config_.max_range_m;
   }
   for (std::size_t s = 0; s < kScanSectors; ++s) {
     const ScanSector& sec = config_.sectors[s];

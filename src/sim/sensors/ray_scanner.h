@@ -12,7 +12,8 @@
 // clamped to [min, max]; max range where nothing is met (the originals map
 // Gazebo's inf to range_max, spec §7). Noise: one normal draw per ray, in
 // ray order 0..n-1, at every scan, hit or not: a scan always takes exactly
-// n draws from the caller's Rng. No allocation per scan (docs/world.md).
+// n draws from the caller's Rng (or, with noise_on_hits_only, one per ray
+// that hits). No allocation per scan (docs/world.md).
 #pragma once
 
 #include <array>
@@ -43,6 +44,10 @@ struct RayScannerConfig {
   double max_range_m = 60.0;
   double noise_m = 0.01;        ///< sigma [m]
   double rate_hz = 40.0;
+  /// false (the default): one draw per ray, hit or not (a fixed use of a
+  /// shared stream, as the RL tasks need); true: draws only for the rays
+  /// that hit, in ray order (a stream of its own: SensorSuite).
+  bool noise_on_hits_only = false;
   /// The originals' sectors (spec §7 table; Python slices, so samples 23,
   /// 47, 72, 96, 120 are in none): [port-outer, port, ahead, starboard,
   /// starboard-outer].

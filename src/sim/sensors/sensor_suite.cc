@@ -27,7 +27,11 @@ SensorSuite::SensorSuite(const BoatModel& m, double origin_lat_deg, double origi
                          const SensorOptions& options)
     : options_(options),
       gps_(origin_lat_deg, origin_lon_deg, options.origin_alt_m),
-      scanner_(ray_scanner_config(m.params.sensors)) {
+      scanner_([&] {
+        RayScannerConfig c = ray_scanner_config(m.params.sensors);
+        c.noise_on_hits_only = true;  // its own stream: no draws for rays that see nothing
+        return c;
+      }()) {
   const SensorParams& p = m.params.sensors;
   gps_noise_.horizontal_m = p.gps_horizontal_noise_m;
   gps_noise_.vertical_m = options.gps_vertical_noise_ratio * p.gps_horizontal_noise_m;
@@ -60,20 +64,23 @@ void SensorSuite::update(const BoatModel& m, const World& w, const BoatState& s,
   const bool log = tick(log_clock_, t, r.speed_log);
   const bool array = tick(array_clock_, t, r.array);
   const bool scan = tick(scan_clock_, t, r.scan);
-  if (!(wind || gps || imu || log || array || scan)) return;
+  const bool cast = scan && obstacles != nullptr && obstacles->size() > 0;
+  if (scan && !cast) {  // nothing to see: cast nothing, draw nothing
+    scanner_.clear(t);
+    r.scan.sectors_m = scanner_.reading().sectors_m;
+    r.scan.scanned = false;
+    r.scan.pose_valid = scanner_.reading().pose_valid;
+  }
+  if (!(wind || gps || imu || log || array || cast)) return;
 
   // fixed order: wind, GPS, IMU, speed log, then the array (no draws); the
   // scanner draws from its own stream only
   const SensorParams& p = m.params.sensors;
   const Mat3 R = rzyx(s.eta[3], s.eta[4], s.eta[5]);
-  if (scan) {
-    const bool any = obstacles != nullptr && obstacles->size() > 0;
-    if (any)
-      scanner_.scan(*obstacles, s, R, scan_rng_);
-    else
-      scanner_.clear(t);  // nothing to see: cast nothing
+  if (cast) {
+    scanner_.scan(*obstacles, s, R, scan_rng_);
     r.scan.sectors_m = scanner_.reading().sectors_m;
-    r.scan.scanned = any;
+    r.scan.scanned = true;
     r.scan.pose_valid = scanner_.reading().pose_valid;
   }
   if (wind) sample_wind_sensor(p, w, s, R, rng, r.wind);

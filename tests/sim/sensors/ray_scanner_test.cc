@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "core/rotation.h"
 #include "core/units.h"
@@ -121,6 +122,27 @@ TEST(RayScanner, TakesExactlyOneNormalPerRayInOrder) {
   }
   EXPECT_EQ(rng, ref);  // 121 draws, whatever was hit
   EXPECT_NEAR(s.reading().ranges_m[60], 15.0 + 0.01 * z60, 1e-9);  // ray 60 got draw 60
+}
+
+TEST(RayScanner, NoiseOnHitsOnlyDrawsOncePerRayThatHits) {
+  const Pose2 boat{0, 0, 0};
+  const Vec2 c = from_mount(boat, 15.5, 0.0);  // r 0.5 at 16 m: rays 59..61
+  const ObstacleSet set({{Circle{0.5}, {c.x(), c.y(), 0}, Fixed{}, ""}});
+  RayScannerConfig cfg = eboat_scanner(0.01);
+  cfg.noise_on_hits_only = true;
+  RayScanner s(cfg);
+  Rng rng(5), ref(5);
+  s.scan(set, boat, 0.0, rng);
+  std::vector<double> z;
+  for (int i = 0; i < 121; ++i)
+    if (s.reading().obstacle[i] >= 0) z.push_back(ref.normal());
+  ASSERT_EQ(z.size(), 3u);
+  EXPECT_EQ(rng, ref);  // one draw per hit, none for the 118 rays that see nothing
+  EXPECT_NEAR(s.reading().ranges_m[60], 15.0 + 0.01 * z[1], 1e-9);  // in ray order
+  EXPECT_EQ(s.reading().ranges_m[0], 60.0);
+  const ObstacleSet empty;
+  s.scan(empty, boat, 0.0, rng);
+  EXPECT_EQ(rng, ref);  // nothing hit: nothing drawn
 }
 
 TEST(RayScanner, SeesAMovingVesselWhereItIsAtTheScanTime) {
