@@ -33,9 +33,7 @@ WaypointEnv::WaypointEnv(std::shared_ptr<const TaskSpec> task, std::shared_ptr<c
   if (substeps_ < 1 || std::abs(substeps_ * task_->physics_dt_s - task_->control_period_s) > 1e-9)
     throw std::invalid_argument("task " + task_->id + ": control_period_s must be a multiple of physics_dt_s");
   rest_state_ = initial_state(*model_, StartPose{}, 0);
-  RayScannerConfig scan;
-  scan.mount_m = model_->params.sensors.ray_scanner_m;
-  scanner_ = RayScanner(scan);
+  scanner_ = RayScanner(ray_scanner_config(model_->params.sensors));  // the rate is unused: one scan per env step
   for (const ObsTerm& o : task_->observations)
     scans_ = scans_ || (o.kind >= ObsKind::sector_port_outer && o.kind <= ObsKind::sector_starboard_outer);
   World& w = sim_.mutable_world();
@@ -102,8 +100,13 @@ void WaypointEnv::reset(std::optional<std::uint64_t> seed, const ResetOptions& o
 }
 
 // The task's box (spec §9.4) in the start -> waypoint frame; none without
-// obstacle_ahead_m. Rebuilt per episode (allocates at reset only).
+// obstacle_ahead_m; or the options' obstacles. Rebuilt per episode
+// (allocates at reset only).
 void WaypointEnv::place_obstacle(const ResetOptions& o, double bearing_rad) {
+  if (o.obstacles) {
+    obstacles_ = ObstacleSet(*o.obstacles);
+    return;
+  }
   if (!task_->obstacle.enabled || !o.obstacle_ahead_m) {
     obstacles_ = ObstacleSet();
     return;

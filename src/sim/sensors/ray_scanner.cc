@@ -24,6 +24,16 @@ std::string ray_scanner_problem(const RayScannerConfig& c) {
   return {};
 }
 
+RayScannerConfig ray_scanner_config(const SensorParams& p) {
+  RayScannerConfig c;
+  c.mount_m = p.ray_scanner_m;
+  c.rate_hz = p.ray_scanner_rate_hz;
+  c.noise_m = p.ray_scanner_noise_m;
+  c.min_range_m = p.ray_scanner_min_range_m;
+  c.max_range_m = p.ray_scanner_max_range_m;
+  return c;
+}
+
 RayScanner::RayScanner(const RayScannerConfig& c) : config_(c), clock_(1.0 / (c.rate_hz > 0 ? c.rate_hz : 1.0)) {
   const std::string problem = ray_scanner_problem(c);
   if (!problem.empty()) throw std::invalid_argument("ray scanner: " + problem);
@@ -100,11 +110,12 @@ void RayScanner::scan(const ObstacleSet& set, const Vec2& origin_ne, double head
     set.for_each_within(origin_ne, config_.max_range_m, t_s,
                         [&](int i, const Frame2& fr) { cast(set, i, fr, origin_ne, heading_rad); });
   }
+  const bool every_ray = !config_.noise_on_hits_only;
   for (int k = 0; k < n; ++k) {
-    const double z = rng.normal();  // always, in ray order (fixed stream use)
-    reading_.ranges_m[k] = reading_.obstacle[k] < 0
-                               ? config_.max_range_m
-                               : std::clamp(best_[k] + config_.noise_m * z, config_.min_range_m, config_.max_range_m);
+    const bool hit = reading_.obstacle[k] >= 0;
+    const double z = hit || every_ray ? rng.normal() : 0.0;  // in ray order (fixed stream use)
+    reading_.ranges_m[k] =
+        hit ? std::clamp(best_[k] + config_.noise_m * z, config_.min_range_m, config_.max_range_m) : config_.max_range_m;
   }
   for (std::size_t s = 0; s < kScanSectors; ++s) {
     const ScanSector& sec = config_.sectors[s];
@@ -125,6 +136,17 @@ void RayScanner::scan(const ObstacleSet& set, const Pose2& boat, double t_s, Rng
 void RayScanner::scan(const ObstacleSet& set, const BoatState& s, const Mat3& R, Rng& rng) {
   const Vec3 p = point_position_n(s, R, config_.mount_m);
   scan(set, Vec2(p.x(), p.y()), s.eta[5], s.time_s, rng);
+}
+
+void RayScanner::clear(double t_s) {
+  std::fill(reading_.ranges_m.begin(), reading_.ranges_m.end(), config_.max_range_m);
+  std::fill(reading_.obstacle.begin(), reading_.obstacle.end(), -1);
+  reading_.sectors_m.fill(config_.max_range_m);
+  reading_.pose_valid = std::isfinite(t_s);
+  reading_.t_s = t_s;
+  reading_.valid = true;
+  reading_.fresh = true;
+  ++reading_.count;
 }
 
 bool RayScanner::update(const ObstacleSet& set, const BoatState& s, const Mat3& R, Rng& rng) {

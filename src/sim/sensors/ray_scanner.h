@@ -12,7 +12,8 @@
 // clamped to [min, max]; max range where nothing is met (the originals map
 // Gazebo's inf to range_max, spec §7). Noise: one normal draw per ray, in
 // ray order 0..n-1, at every scan, hit or not: a scan always takes exactly
-// n draws from the caller's Rng. No allocation per scan (docs/world.md).
+// n draws from the caller's Rng (or, with noise_on_hits_only, one per ray
+// that hits). No allocation per scan (docs/world.md).
 #pragma once
 
 #include <array>
@@ -22,14 +23,13 @@
 
 #include "core/rng.h"
 #include "core/types.h"
+#include "sim/model/params.h"
 #include "sim/sensors/readings.h"
 #include "sim/sensors/sample_clock.h"
 #include "sim/state.h"
 #include "sim/world/obstacle_set.h"
 
 namespace brisa {
-
-inline constexpr std::size_t kScanSectors = 5;
 
 /// Sample indices first..last (inclusive) whose minimum forms one sector.
 struct ScanSector {
@@ -44,6 +44,10 @@ struct RayScannerConfig {
   double max_range_m = 60.0;
   double noise_m = 0.01;        ///< sigma [m]
   double rate_hz = 40.0;
+  /// false (the default): one draw per ray, hit or not (a fixed use of a
+  /// shared stream, as the RL tasks need); true: draws only for the rays
+  /// that hit, in ray order (a stream of its own: SensorSuite).
+  bool noise_on_hits_only = false;
   /// The originals' sectors (spec §7 table; Python slices, so samples 23,
   /// 47, 72, 96, 120 are in none): [port-outer, port, ahead, starboard,
   /// starboard-outer].
@@ -52,6 +56,10 @@ struct RayScannerConfig {
 
 /// Empty when usable, else the first problem ("rays = 1: must be >= 2").
 std::string ray_scanner_problem(const RayScannerConfig& c);
+
+/// The boat file's scanner (sensors.ray_scanner_*: mount, rate, noise,
+/// range); rays, field of view and sectors are the originals' (spec §7).
+RayScannerConfig ray_scanner_config(const SensorParams& p);
 
 struct RayScanReading : SampleStamp {
   std::vector<double> ranges_m;  ///< per ray [m], in [min, max] range
@@ -82,6 +90,10 @@ class RayScanner {
   void scan(const ObstacleSet& set, const BoatState& s, const Mat3& R, Rng& rng);
   /// Scans when a sample is due at s.time_s (rate_hz grid); true when it did.
   bool update(const ObstacleSet& set, const BoatState& s, const Mat3& R, Rng& rng);
+  /// A sample of a world without obstacles at t_s: every ray at max range,
+  /// nothing cast and no noise drawn (what scan() of an empty set reports,
+  /// less its 121 draws).
+  void clear(double t_s);
 
  private:
   void cast(const ObstacleSet& set, int obstacle, const Frame2& fr, const Vec2& origin, double heading);
