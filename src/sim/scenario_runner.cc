@@ -149,7 +149,7 @@ bool ScenarioRunner::check_collisions() {
 // of the step's start state), with the boat's noise stream; the ray scanner
 // sees the scenario's obstacles (moving ones where they are at the state's
 // time) with its own noise stream from the scenario seed.
-void ScenarioRunner::update_sensors() {
+void ScenarioRunner::update_sensors(const ScanSink& scans) {
   const Vec2* target = nullptr;
   Vec2 wp;
   if (next_waypoint_ < scenario_.waypoints.points.size()) {
@@ -158,6 +158,7 @@ void ScenarioRunner::update_sensors() {
   }
   sensors_.update(sim_.model(), sim_.world(), sim_.state(), sim_.data(), sim_.mutable_state().rng, target,
                   &obstacles_);
+  if (scans && sensors_.scanned_this_step()) scans(sensors_.scanner().reading());
 }
 
 TrajectorySample ScenarioRunner::sample(std::int64_t k) {
@@ -169,7 +170,7 @@ TrajectorySample ScenarioRunner::sample(std::int64_t k) {
   return r;
 }
 
-const RunStats& ScenarioRunner::run(const RowSink& sink) {
+const RunStats& ScenarioRunner::run(const RowSink& sink, const ScanSink& scans) {
   if (ran_) return stats_;
   ran_ = true;
   const auto t0 = std::chrono::steady_clock::now();
@@ -180,7 +181,7 @@ const RunStats& ScenarioRunner::run(const RowSink& sink) {
   stats_.max_abs_roll_rad = std::abs(sim_.state().eta[3]);
   sensors_.reset(scenario_.seed);
   sim_.refresh_data();
-  update_sensors();  // first samples at t = 0
+  update_sensors(scans);  // first samples at t = 0
   for (;; ++k) {
     apply_due(k);
     update_waypoints();
@@ -204,7 +205,7 @@ const RunStats& ScenarioRunner::run(const RowSink& sink) {
       stats_.diverged_at_s = static_cast<double>(k) * dt;
       break;
     }
-    update_sensors();
+    update_sensors(scans);
     stats_.distance_m += std::hypot(s.eta[0] - n0, s.eta[1] - e0);
     stats_.max_abs_roll_rad = std::max(stats_.max_abs_roll_rad, std::abs(s.eta[3]));
     if (check_collisions()) {  // the contact's row is the last one

@@ -70,6 +70,8 @@ class ScenarioRunner {
  public:
   /// Called for every scheduled row with the sample and the refreshed StepData.
   using RowSink = std::function<void(const TrajectorySample&, const StepData&)>;
+  /// Called for every sample of the ray scanner (its rate, 40 Hz for the E-Boat) with the full scan.
+  using ScanSink = std::function<void(const RayScanReading&)>;
 
   /// The model must outlive the runner. Throws std::invalid_argument for a
   /// scenario the runner cannot execute (controller policy, controller pid
@@ -80,17 +82,19 @@ class ScenarioRunner {
   ScenarioRunner(const Scenario& s, const BoatModel& m, WaypointController controller = {});
 
   /// Runs for the scenario's duration, or until the state diverges. Once.
-  const RunStats& run(const RowSink& sink);
+  /// scans, if given, receives every scanner sample (output.scan).
+  const RunStats& run(const RowSink& sink, const ScanSink& scans = {});
 
   const RunStats& stats() const { return stats_; }
   const Simulator& simulator() const { return sim_; }
   std::int64_t total_steps() const { return n_steps_; }
+  const RayScannerConfig& scanner_config() const { return sensors_.scanner().config(); }
 
  private:
   void apply_due(std::int64_t k);
   void apply_controller(std::int64_t k);
   void update_waypoints();
-  void update_sensors();
+  void update_sensors(const ScanSink& scans);
   TrajectorySample sample(std::int64_t k);
 
   const Scenario scenario_;

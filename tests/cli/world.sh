@@ -24,6 +24,27 @@ for k, name in enumerate(scan):  # every sector sees something at some time
 # t = 0: the first two pairs of channel buoys (12 and 6 deg off the bow, 29-59 m) are ahead only
 assert 28.5 < values[0][2] < 29.6 and [values[0][k] for k in (0, 1, 3, 4)] == [60.0] * 4, values[0]
 PYEOF
+# output: {scan: true} also writes every full scan (40 Hz) to scan.csv; the
+# sector columns are the minima of its rows at the same times.
+sed 's/^  log_period_s: 0.5$/  log_period_s: 0.5\n  scan: true/' "$ROOT/data/scenarios/harbour.yaml" > "$TMP/scan.yaml"
+expect_rc 0 "$BRISA" sim "$TMP/scan.yaml" --out "$TMP/scan"
+$PY - "$TMP/scan/scan.csv" "$TMP/scan/trajectory.csv" <<'PYEOF' || fail "scan.csv"
+import csv, sys
+scans = list(csv.reader(open(sys.argv[1])))
+rows = list(csv.DictReader(open(sys.argv[2])))
+assert scans[0] == ["t_s"] + ["ray%d_m" % i for i in range(121)], scans[0][:4]
+body = scans[1:]
+assert len(body) == 3601 and all(len(r) == 122 for r in body), len(body)  # 90 s at 40 Hz
+by_t = {round(float(r[0]), 6): [float(x) for x in r[1:]] for r in body}
+sectors = {"scan_port_outer_m": (97, 119), "scan_port_m": (73, 95), "scan_ahead_m": (48, 71),
+           "scan_starboard_m": (24, 46), "scan_starboard_outer_m": (0, 22)}
+for row in rows:  # every 0.5 s: on the 40 Hz grid
+    ranges = by_t[round(float(row["t_s"]), 6)]
+    for name, (a, b) in sectors.items():
+        assert float(row[name]) == min(ranges[a:b + 1]), (row["t_s"], name)
+PYEOF
+[ -e "$TMP/clear/scan.csv" ] && fail "scan.csv without output.scan"
+expect_rc 0 "$BRISA" sim "$TMP/scan.yaml" --out "$TMP/scan"  # its own outputs may be replaced
 expect_rc 0 "$BRISA" sim "$ROOT/data/scenarios/beam_reach.yaml" --out "$TMP/open" --duration 20
 $PY - "$TMP/open/trajectory.csv" <<'PYEOF' || fail "no obstacles: the scan columns must read 60 m"
 import csv, sys

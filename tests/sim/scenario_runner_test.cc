@@ -12,6 +12,7 @@
 
 #include "core/units.h"
 #include "sim/io/boat_yaml.h"
+#include "sim/io/scan_csv.h"
 #include "sim/io/trajectory_csv.h"
 
 namespace brisa {
@@ -368,6 +369,38 @@ TEST(ScenarioRunner, WithSeedDerivesTheWaveSeedLikeTheParser) {
   const Scenario s0 = with_seed(parsed("0"), 7);
   EXPECT_EQ(s0.seed, 7u);
   EXPECT_EQ(s0.waves.spectrum.seed, s7.waves.spectrum.seed);
+}
+
+TEST(ScenarioRunner, TheScanSinkGetsEveryScannerSample) {
+  Scenario s = base_scenario(1.0);
+  s.output.log_period_s = 0.1;
+  s.obstacles = {buoy(20.0, 0.0, 1.0)};
+  ScenarioRunner r(s, eboat());
+  std::vector<TrajectorySample> rows;
+  std::vector<double> t, ahead;
+  r.run([&](const TrajectorySample& x, const StepData&) { rows.push_back(x); },
+        [&](const RayScanReading& scan) {
+          ASSERT_EQ(scan.ranges_m.size(), 121u);
+          t.push_back(scan.t_s);
+          ahead.push_back(*std::min_element(scan.ranges_m.begin() + 48, scan.ranges_m.begin() + 72));
+        });
+  ASSERT_EQ(t.size(), 41u);  // 40 Hz grid under 0.01 s steps: 0, 0.03, 0.05, 0.08, 0.1, ...
+  EXPECT_NEAR(t[4], 0.1, 1e-9);
+  // a row at t = 0.1 k holds the scan taken at that time (on the 40 Hz grid)
+  for (std::size_t k = 0; k < rows.size(); ++k) EXPECT_EQ(rows[k].sensors.scan.sectors_m[2], ahead[4 * k]) << k;
+  const std::string csv = scan_csv_header(121);
+  EXPECT_EQ(csv.rfind("t_s,ray0_m,ray1_m,", 0), 0u);
+  const std::string tail = ",ray119_m,ray120_m\n";
+  EXPECT_EQ(csv.substr(csv.size() - tail.size()), tail);
+  RayScanReading one;
+  one.t_s = 0.25;
+  one.ranges_m.assign(121, 60.0);
+  one.ranges_m[60] = 12.5;
+  std::string row;
+  append_scan_row(one, row);
+  EXPECT_EQ(std::count(row.begin(), row.end(), ','), std::count(csv.begin(), csv.end(), ','));
+  EXPECT_EQ(row.rfind("0.25,60,", 0), 0u);
+  EXPECT_NE(row.find(",12.5,"), std::string::npos);
 }
 
 // The scanner has a noise stream of its own: an obstacle that the boat

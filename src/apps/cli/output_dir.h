@@ -12,7 +12,7 @@ namespace brisa::cli {
 /// The files `brisa sim` writes; an existing DIR holding only these (or
 /// nothing) may be replaced, anything else there makes `sim` refuse.
 inline const std::vector<std::string> kSimOutputFiles = {"trajectory.csv", "summary.json",
-                                                         "scenario.resolved.yaml"};
+                                                         "scenario.resolved.yaml", "scan.csv"};
 
 /// The --out argument without trailing slashes ("out/demo/" -> "out/demo").
 std::filesystem::path output_dir_path(const std::string& arg);

@@ -14,6 +14,7 @@
 #include "apps/cli/summary_json.h"
 #include "sim/io/boat_yaml.h"
 #include "sim/io/number_text.h"
+#include "sim/io/scan_csv.h"
 #include "sim/io/scenario.h"
 #include "sim/io/trajectory_csv.h"
 #include "sim/scenario_runner.h"
@@ -80,9 +81,17 @@ int run_sim(const SimOptions& o) {
   StagedOutputDir stage(out);
   TrajectoryCsvFile csv((stage.path() / "trajectory.csv").string(),
                         TrajectoryCsv(model.n_strips, s.output.forces));
+  std::unique_ptr<ScanCsvFile> scan_csv;  // output.scan: every full scan
+  ScenarioRunner::ScanSink scans;
+  if (s.output.scan) {
+    scan_csv = std::make_unique<ScanCsvFile>((stage.path() / "scan.csv").string(),
+                                             runner->scanner_config().rays);
+    scans = [&](const RayScanReading& r) { scan_csv->write(r); };
+  }
   const RunStats& st =
-      runner->run([&](const TrajectorySample& row, const StepData& d) { csv.write(row, d); });
+      runner->run([&](const TrajectorySample& row, const StepData& d) { csv.write(row, d); }, scans);
   csv.close();
+  if (scan_csv) scan_csv->close();
   const auto invalid_utf8 = nlohmann::json::error_handler_t::replace;  // e.g. a Latin-1 name
   write_text_file(stage.path() / "summary.json",
                   summary_json(s, st).dump(2, ' ', false, invalid_utf8) + "\n");

@@ -73,6 +73,7 @@ struct WeatherEvent {
 struct ScenarioOutput {
   double log_period_s = 0.1;
   bool forces = false;
+  bool scan = false;  ///< also write every full ray scan (brisa sim: DIR/scan.csv)
 };
 
 /// derive_seed() stream of the wave phases: spectrum.seed = derive_seed(seed, kWaveSeedStream).

@@ -248,6 +248,8 @@ std::string resolved_scenario_yaml(const Scenario& s) {
   emit_number(out, "log_period_s", s.output.log_period_s);
   key(out, "forces");
   out << (s.output.forces ? "true" : "false");
+  key(out, "scan");
+  out << (s.output.scan ? "true" : "false");
   out << YAML::EndMap;
   out << YAML::EndMap;
   return "# Brisa scenario, resolved: every default filled in (docs/scenarios.md).\n" +

@@ -243,6 +243,7 @@ void read_event(YamlMap& m, std::vector<WeatherEvent>& events) {
 void read_output(YamlMap& m, ScenarioOutput& o) {
   m("log_period_s", o.log_period_s, Rule::positive());
   m("forces", o.forces);
+  m("scan", o.scan);
 }
 
 // Reads every key; false when the boat reference itself is invalid.

@@ -57,6 +57,7 @@ events:
 output:
   log_period_s: 0.5
   forces: true
+  scan: true
 )";
 
 /// Every field equal (doubles bit for bit).
@@ -135,6 +136,7 @@ inline void expect_same_scenario(const Scenario& a, const Scenario& b) {
   }
   EXPECT_EQ(a.output.log_period_s, b.output.log_period_s);
   EXPECT_EQ(a.output.forces, b.output.forces);
+  EXPECT_EQ(a.output.scan, b.output.scan);
 }
 
 }  // namespace brisa::test

@@ -74,7 +74,7 @@ TEST_F(ScenarioYamlResolved, MinimalScenarioRoundTripsWithEveryDefaultWritten) {
   for (const char* key : {"dt_s: 0.01", "seed: 0", "boat: \"eboat\"", "lat_deg: -22.87", "model: constant",
                           "reference_height_m: 10", "shear_exponent: 0.11", "model: none", "tolerance_m: 5",
                           "type: scripted", "commands: []", "events: []", "log_period_s: 0.1",
-                          "forces: false"})
+                          "forces: false", "scan: false"})
     EXPECT_NE(resolved.find(key), std::string::npos) << key << "\n" << resolved;
 }
 

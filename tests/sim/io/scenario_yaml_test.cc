@@ -98,6 +98,7 @@ TEST_F(ScenarioYaml, FullScenarioParsesToSiValues) {
   EXPECT_FALSE(s.events[1].current_to_rad);
   EXPECT_EQ(s.output.log_period_s, 0.5);
   EXPECT_TRUE(s.output.forces);
+  EXPECT_TRUE(s.output.scan);
 }
 
 TEST_F(ScenarioYaml, MinimalScenarioGetsEveryDefault) {
@@ -118,6 +119,7 @@ TEST_F(ScenarioYaml, MinimalScenarioGetsEveryDefault) {
   EXPECT_TRUE(s.events.empty());
   EXPECT_EQ(s.output.log_period_s, 0.1);
   EXPECT_FALSE(s.output.forces);
+  EXPECT_FALSE(s.output.scan);
 }
 
 TEST_F(ScenarioYaml, GerstnerDefaults) {
@@ -152,6 +154,7 @@ TEST_F(ScenarioYaml, WrongTypes) {
       {"seed: 42", "seed: -1", "seed", "must be a non-negative integer (at most 18446744073709551615)"},
       {"seed: 42", "seed: 4.2", "seed", "must be a non-negative integer (at most 18446744073709551615)"},
       {"forces: true", "forces: 1", "output.forces", "must be true or false"},
+      {"scan: true", "scan: all", "output.scan", "must be true or false"},
       {"  points: [[0, 100], [70.71, 170.71]]", "  points: [[0, 100], [70.71]]", "waypoints.points[1]",
        "must be a list of 2 numbers"},
       {"  points: [[0, 100], [70.71, 170.71]]", "  points: 3", "waypoints.points",
