@@ -7,9 +7,11 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "agents/common/logger.h"
+#include "agents/common/teacher_rollout.h"
 #include "agents/common/train_env.h"
 #include "agents/config.h"
 
@@ -25,6 +27,12 @@ class Algorithm {
   /// One round (PPO: a rollout and its update; SAC: a block of steps with
   /// their updates), never past total_steps. Stats go to progress.csv.
   virtual Stats iterate(long total_steps) = 0;
+  /// Before the first iterate: behaviour cloning of `teacher` (PPO only;
+  /// docs/training.md). Its env steps count in timesteps().
+  virtual WarmStartResult warm_start(Policy& teacher, const WarmStartConfig& w) {
+    (void)teacher, (void)w;
+    throw std::invalid_argument("this algorithm has no warm start");
+  }
   /// Atomic write (temp file + rename) of everything a resume needs.
   virtual void save_checkpoint(const std::string& path) const = 0;
   virtual void load_checkpoint(const std::string& path) = 0;

@@ -79,6 +79,34 @@ template <class V> void visit(V& v, SacConfig& p) {
   v("target_update_interval", p.target_update_interval, Rule::range(1, 1e6));
 }
 
+/// Behaviour-cloning warm start of PPO (docs/training.md): `steps` env steps
+/// labelled by a teacher, in `rounds` DAgger rounds (round 0 sails the
+/// teacher, later rounds the student; the teacher labels every state), with
+/// Gaussian noise of std `action_noise` on the executed action. After each
+/// round the actor's mean is fitted to the teacher's actions (MSE, `epochs`
+/// passes over all the data so far); after the last the critic is fitted to
+/// the discounted returns that followed each state. The steps count in the
+/// run's step budget.
+struct WarmStartConfig {
+  std::string teacher;         ///< "" (none) | "pid": the sailing PID (waypoint tasks)
+  int steps = 0;
+  int rounds = 1;
+  double action_noise = 0.0;   ///< std, in the action space's units
+  int epochs = 10;
+  int batch_size = 256;
+  double learning_rate = 1e-3;  ///< Adam, for both fits
+  bool enabled() const { return !teacher.empty(); }
+};
+template <class V> void visit(V& v, WarmStartConfig& p) {
+  v("teacher", p.teacher);
+  v("steps", p.steps, Rule::range(1, 1e9));
+  v("rounds", p.rounds, Rule::range(1, 100));
+  v("action_noise", p.action_noise, Rule::nonnegative());
+  v("epochs", p.epochs, Rule::range(1, 10000));
+  v("batch_size", p.batch_size, Rule::range(1, 1e7));
+  v("learning_rate", p.learning_rate, Rule::positive());
+}
+
 struct AgentConfig {
   std::string file;  ///< the preset it came from ("" = defaults)
   std::string description;
@@ -89,6 +117,7 @@ struct AgentConfig {
   NetConfig net;
   PpoConfig ppo;
   SacConfig sac;
+  WarmStartConfig warm_start;
 };
 template <class V> void visit(V& v, AgentConfig& p) {
   v("algo", p.algo);
@@ -98,6 +127,7 @@ template <class V> void visit(V& v, AgentConfig& p) {
   v("net", p.net);
   v("ppo", p.ppo);
   v("sac", p.sac);
+  v("warm_start", p.warm_start);
 }
 
 }  // namespace brisa::agents

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 #include <thread>
@@ -30,9 +31,19 @@ TrainResult train(const TrainOptions& o, const AgentConfig& config) {
     if (!std::filesystem::exists(checkpoint)) throw std::runtime_error("nothing to resume: no " + checkpoint);
     algo->load_checkpoint(checkpoint);
   }
+  const long start_steps = algo->timesteps();
+  TrainResult r;
+  if (config.warm_start.enabled() && !o.resume) {
+    const auto teacher = make_teacher(config.warm_start.teacher, o.env_id, o.overrides, num_envs);
+    r.warm_start = algo->warm_start(*teacher, config.warm_start);
+    const WarmStartResult& w = r.warm_start;
+    if (!o.quiet)
+      std::fprintf(stderr, "warm start: %ld %s-labelled steps, %d episodes (%d reached), actor MSE %.4g, critic MSE %.4g, %.1f s\n",
+                   w.teacher_steps, config.warm_start.teacher.c_str(), w.episodes, w.successes, w.actor_mse,
+                   w.critic_mse, w.wall_s);
+  }
   const long every = config.checkpoint_every > 0 ? config.checkpoint_every : std::max(1L, o.total_steps / 10);
   long next_checkpoint = (algo->timesteps() / every + 1) * every;
-  const long start_steps = algo->timesteps();
   while (algo->timesteps() < o.total_steps) {
     const Stats stats = algo->iterate(o.total_steps);
     const double wall = elapsed();
@@ -47,7 +58,6 @@ TrainResult train(const TrainOptions& o, const AgentConfig& config) {
   algo->save_checkpoint(checkpoint);
   algo->export_policy(o.out_dir + "/policy.pt", o.env_id);
 
-  TrainResult r;
   r.timesteps = algo->timesteps();
   r.wall_s = elapsed();
   r.episodes = log.window().episodes();

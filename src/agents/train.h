@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "agents/common/teacher_rollout.h"
 #include "agents/config.h"
 
 namespace brisa::agents {
@@ -24,8 +25,9 @@ struct TrainOptions {
 };
 
 struct TrainResult {
-  long timesteps = 0;
-  double wall_s = 0.0;       ///< of this invocation
+  long timesteps = 0;        ///< the warm start's included
+  double wall_s = 0.0;       ///< of this invocation, the warm start's included
+  WarmStartResult warm_start;  ///< teacher_steps 0: none (or resumed)
   int episodes = 0;
   double mean_return = 0.0;  ///< last 100 episodes
   double mean_length = 0.0;

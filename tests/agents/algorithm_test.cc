@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -89,6 +91,50 @@ TEST(Export, TorchScriptPolicyIsDeterministicAndInTheActionBox) {
     std::filesystem::remove(path);
   }
   EXPECT_THROW(load_torchscript_policy("/nonexistent/policy.pt", 3, 1), std::runtime_error);
+}
+
+// Pendulum's torque from its state [cos, sin, angular velocity]: a smooth
+// map, well inside the box [-2, 2].
+struct DampingTeacher final : Policy {
+  std::string name() const override { return "damping"; }
+  void act(const float* obs, int n, float* a) override {
+    for (int i = 0; i < n; ++i) a[i] = -0.2f * obs[3 * i + 2] + 0.5f * obs[3 * i + 1];
+  }
+};
+
+TEST(WarmStart, PpoClonesTheTeacherAndCountsItsSteps) {
+  AgentConfig c = small_config("ppo");
+  WarmStartConfig w;
+  w.teacher = "damping";
+  w.steps = 6000;
+  w.rounds = 2;
+  w.action_noise = 0.3;
+  w.epochs = 20;
+  w.batch_size = 128;
+  TrainVecEnv env(train_env_factory("Pendulum-v1"), 2, 1);
+  auto a = make("ppo", c, env);
+  DampingTeacher teacher;
+  const WarmStartResult r = a->warm_start(teacher, w);
+  EXPECT_EQ(r.teacher_steps, 6000);
+  EXPECT_EQ(a->timesteps(), 6000);
+  EXPECT_EQ(r.episodes, 30);  // 200-step episodes, 2 envs
+  EXPECT_LT(r.actor_mse, 5e-3);
+  EXPECT_GT(r.critic_mse, 0.0);
+  // Unseen states: the deterministic actor acts like the teacher.
+  std::vector<float> obs, want(50), got(50);
+  for (int i = 0; i < 50; ++i) {
+    const float th = -3.0f + 0.12f * i, w_dot = -2.0f + 0.08f * i;
+    obs.insert(obs.end(), {std::cos(th), std::sin(th), w_dot});
+  }
+  teacher.act(obs.data(), 50, want.data());
+  a->deterministic_actions(obs.data(), 50, got.data());
+  for (int i = 0; i < 50; ++i) EXPECT_NEAR(got[i], want[i], 0.15) << i;
+  a->iterate(100000);  // PPO goes on from there
+  EXPECT_EQ(a->timesteps(), 6000 + 2 * 64);
+
+  TrainVecEnv env_sac(train_env_factory("Pendulum-v1"), 1, 1);
+  auto sac = make("sac", small_config("sac"), env_sac);
+  EXPECT_THROW(sac->warm_start(teacher, w), std::invalid_argument);
 }
 
 }  // namespace

@@ -28,6 +28,14 @@ AgentConfig parse_agent_config(const std::string& text, const std::string& file)
     d.add(d.line_of("algo"), "algo", c.algo, "must be ppo or sac");
   if (c.net.activation != "" && c.net.activation != "tanh" && c.net.activation != "relu")
     d.add(d.line_of("net.activation"), "net.activation", c.net.activation, "must be tanh or relu");
+  const WarmStartConfig& w = c.warm_start;
+  if (!w.teacher.empty() && w.teacher != "pid")
+    d.add(d.line_of("warm_start.teacher"), "warm_start.teacher", w.teacher, "must be pid");
+  if (w.enabled() && c.algo == "sac")
+    d.add(d.line_of("warm_start"), "warm_start", w.teacher, "only PPO has a warm start");
+  if (w.enabled() && w.steps < w.rounds)
+    d.add(d.line_of("warm_start.steps"), "warm_start.steps", std::to_string(w.steps),
+          "must be at least warm_start.rounds (" + std::to_string(w.rounds) + ")");
   d.throw_if_any();
   return c;
 }

@@ -9,6 +9,7 @@
 
 #include <ATen/CPUGeneratorImpl.h>
 
+#include <chrono>
 #include <cmath>
 
 #include "agents/algorithm.h"
@@ -16,6 +17,7 @@
 #include "agents/common/running_norm.h"
 #include "agents/torch/checkpoint.h"
 #include "agents/torch/nets.h"
+#include "agents/torch/regression.h"
 #include "agents/torch/torchscript.h"
 
 namespace brisa::agents {
@@ -34,7 +36,8 @@ class Ppo final : public Algorithm {
         ad_(env.action_space().dim()),
         buffer_(c.ppo.n_steps, n_, od_, ad_),
         obs_filter_(od_, c.normalize_observations),
-        gen_(at::make_generator<at::CPUGeneratorImpl>(seed)) {
+        gen_(at::make_generator<at::CPUGeneratorImpl>(seed)),
+        seed_(seed) {
     use_one_compute_thread();
     torch::manual_seed(seed);  // weight init
     net_ = ActorCritic(od_, env.action_space(), hidden_layers(c.net.pi, {64, 64}), hidden_layers(c.net.critic, {64, 64}),
@@ -65,6 +68,49 @@ class Ppo final : public Algorithm {
     for (auto& g : opt_->param_groups()) static_cast<torch::optim::AdamOptions&>(g.options()).lr(c_.learning_rate * frac);
     collect_rollout();
     return update(c_.clip_range * frac);
+  }
+
+  // Behaviour cloning (docs/training.md): DAgger rounds of labelled steps,
+  // the actor's mean fitted to the teacher after each, the critic to the
+  // discounted returns at the end. PPO's own optimiser is left untouched.
+  WarmStartResult warm_start(Policy& teacher, const WarmStartConfig& w) override {
+    if (net_->discrete) throw std::invalid_argument("warm start: continuous action spaces only");
+    const auto t0 = std::chrono::steady_clock::now();
+    TeacherRollout rollout(env_, teacher, w.action_noise, derive_seed(seed_, 0xb0c), c_.gamma, sink_);
+    const FitOptions fit{w.epochs, w.batch_size, w.learning_rate};
+    std::vector<torch::Tensor> actor = net_->pi_body->parameters(), critic = net_->vf_body->parameters();
+    for (const auto& p : net_->action_net->parameters()) actor.push_back(p);
+    for (const auto& p : net_->value_net->parameters()) critic.push_back(p);
+    const ActFn student = [this](const float* obs, int n, float* a) { deterministic_actions(obs, n, a); };
+    WarmStartResult r;
+    std::vector<float> x;
+    const auto inputs = [&] {  // the filtered observations so far (the normaliser learns from the new ones)
+      const int rows = rollout.rows(), seen = static_cast<int>(x.size()) / od_;
+      x.insert(x.end(), rollout.observations().begin() + static_cast<std::ptrdiff_t>(seen) * od_,
+               rollout.observations().end());
+      if (obs_filter_.enabled()) obs_filter_.norm().update(x.data() + static_cast<std::ptrdiff_t>(seen) * od_, rows - seen);
+      std::vector<float> f(x.size());
+      obs_filter_.apply(x.data(), rows, f.data());
+      return torch::tensor(f).view({rows, od_});
+    };
+    torch::Tensor obs;
+    for (int round = 0; round < w.rounds; ++round) {
+      const long steps = round + 1 == w.rounds ? w.steps - rollout.steps() : w.steps / w.rounds;
+      rollout.collect(steps, raw_obs_.data(), starts_.data(), round == 0 ? ActFn{} : student);
+      obs = inputs();
+      const auto labels = torch::tensor(rollout.teacher_actions()).view({rollout.rows(), ad_});
+      r.actor_mse = fit_mse(actor, [this](const torch::Tensor& o) { return net_->action_head(o); }, obs, labels, fit, gen_);
+    }
+    rollout.close_open_episodes();
+    r.critic_mse = fit_mse(critic, [this](const torch::Tensor& o) { return net_->value(o); }, obs,
+                           torch::tensor(rollout.returns()), fit, gen_);
+    timesteps_ += rollout.steps();
+    observe(/*update_norm=*/false);
+    r.teacher_steps = rollout.steps();
+    r.episodes = rollout.episodes();
+    r.successes = rollout.successes();
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
   }
 
   void save_checkpoint(const std::string& path) const override {
@@ -235,6 +281,7 @@ class Ppo final : public Algorithm {
   RolloutBuffer buffer_;
   ObservationFilter obs_filter_;
   torch::Generator gen_;
+  std::uint64_t seed_;
   ActorCritic net_{nullptr};
   std::unique_ptr<torch::optim::Adam> opt_;
   std::vector<float> raw_obs_, obs_, final_obs_, final_values_, actions_, clipped_, rewards_, values_, logp_;

@@ -108,6 +108,13 @@ int run_train(TrainArgs a, const CLI::App& cmd) {
             {"threads", r.threads}, {"machine", {{"cpu", m.cpu}, {"cores", m.cores}}}, {"brisa", BRISA_VERSION},
             {"train_episodes", r.episodes}, {"train_mean_return_last100", r.mean_return},
             {"train_mean_length_last100", r.mean_length}, {"train_success_rate_last100", r.success_rate}};
+  if (r.warm_start.teacher_steps > 0) {
+    const agents::WarmStartResult& w = r.warm_start;
+    j["warm_start"] = {{"teacher", config.warm_start.teacher}, {"teacher_steps", w.teacher_steps},
+                       {"ppo_steps", r.timesteps - w.teacher_steps}, {"wall_s", w.wall_s},
+                       {"episodes", w.episodes}, {"successes", w.successes}, {"actor_mse", w.actor_mse},
+                       {"critic_mse", w.critic_mse}};
+  }
   write_text_file(out + "/train.json", j.dump(2) + "\n");
   const std::string plot = plot_learning_curve(out);
   if (!plot.empty()) print_warning("no learning_curve.png: " + plot);

@@ -17,7 +17,12 @@ TEST(AgentYaml, ShippedPresetsLoad) {
   const AgentConfig sac = load_agent_config("sac_paper");
   EXPECT_EQ(sac.sac.batch_size, 64);
   EXPECT_DOUBLE_EQ(sac.sac.ent_coef, 0.001);
-  for (const char* p : {"ppo_cartpole", "sac_pendulum"}) EXPECT_NO_THROW(load_agent_config(p)) << p;
+  const AgentConfig bc = load_agent_config("ppo_sailing_bc");
+  EXPECT_EQ(bc.warm_start.teacher, "pid");
+  EXPECT_TRUE(bc.warm_start.enabled());
+  EXPECT_GT(bc.warm_start.steps, 0);
+  EXPECT_FALSE(ppo.warm_start.enabled());  // none unless a preset asks
+  for (const char* p : {"ppo_cartpole", "sac_pendulum", "ppo_sailing"}) EXPECT_NO_THROW(load_agent_config(p)) << p;
 }
 
 TEST(AgentYaml, ErrorsNameTheLineKeyAndRule) {
@@ -33,6 +38,23 @@ TEST(AgentYaml, ErrorsNameTheLineKeyAndRule) {
     EXPECT_NE(m.find("tanh or relu"), std::string::npos) << m;
   }
   EXPECT_THROW(parse_agent_config("algo: dqn\n", "x.yaml"), InputError);
+  const auto error = [](const std::string& text) {
+    try {
+      parse_agent_config(text, "ws.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("warm_start: {teacher: expert, steps: 10}\n").find("must be pid"), std::string::npos);
+  EXPECT_NE(error("warm_start: {teacher: pid}\n").find("warm_start.steps"), std::string::npos);  // no steps
+  EXPECT_NE(error("warm_start: {teacher: pid, steps: 3, rounds: 4}\n").find("at least warm_start.rounds"),
+            std::string::npos);
+  EXPECT_NE(error("warm_start: {teacher: pid, steps: 10, rounds: 0}\n").find("ws.yaml:1"), std::string::npos);
+  EXPECT_NE(error("warm_start: {teacher: pid, steps: 10, action_noise: -1}\n").find("action_noise"), std::string::npos);
+  EXPECT_NE(error("algo: sac\nwarm_start: {teacher: pid, steps: 10}\n").find("only PPO"), std::string::npos);
+  EXPECT_NE(error("warm_start: {teacher: pid, steps: 10, epoch: 3}\n").find("epoch"), std::string::npos);
+  EXPECT_EQ(error("algo: ppo\nwarm_start: {teacher: pid, steps: 10, rounds: 2}\n"), "");
   EXPECT_THROW(load_agent_config("no_such_preset"), InputError);
 }
 
