@@ -9,12 +9,13 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 brisa="$root/build/bin/brisa"
 py=/usr/bin/python3
 seed="${SEED:-1}"
-out="$root/out/policies"
+cd "$root"   # the sidecars record --out relative to the repository
+out="out/policies"
 mkdir -p "$out" "$root/data/policies"
 
 spec() {  # name -> "env config"
   case "$1" in
-    eboat62_ppo) echo "Eboat62-v0 ppo_paper" ;;
+    eboat62_ppo) echo "Eboat62-v0 ppo_sailing_bc" ;;   # PPO warm-started by cloning the PID
     eboat63_ppo) echo "Eboat63-v0 ppo_paper" ;;
     eboat63_sac) echo "Eboat63-v0 sac_paper" ;;
     eboat93_ppo) echo "Eboat93-v0 ppo_paper" ;;

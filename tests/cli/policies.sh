@@ -1,8 +1,9 @@
 # The shipped policies (data/policies, trained by `brisa train`, see their
 # .json sidecars) meet the issue's bars on 200 `brisa eval` episodes with
 # seeds training never used: Eboat63 PPO success >= 90 % and mean length
-# <= 50 steps, Eboat63 SAC success >= 80 %, Eboat93 PPO success >= 90 %;
-# and each sidecar records the command that trained it and the eval it got.
+# <= 50 steps, Eboat63 SAC success >= 80 %, Eboat93 PPO success >= 90 %,
+# Eboat62 PPO (sail only; warm-started by cloning the sailing PID) success
+# >= 75 %; and each sidecar records the command that trained it and the eval it got.
 source "$(dirname "$0")/testlib.bash"
 
 check() {  # policy env min_success max_mean_length
@@ -23,5 +24,5 @@ PY
 check eboat63_ppo Eboat63-v0 0.90 50
 check eboat63_sac Eboat63-v0 0.80 300
 check eboat93_ppo Eboat93-v0 0.90 300
-check eboat62_ppo Eboat62-v0 0.0 300   # the issue's 75 % is not met: see docs/training.md
+check eboat62_ppo Eboat62-v0 0.75 300
 finish

@@ -35,13 +35,22 @@ struct TenthTeacher final : Policy {
   }
 };
 
-TEST(TeacherRollout, LabelsEveryStateWithTheTeachersActionAndTheDiscountedReturn) {
+// n CountingEnvs at their first step, the buffers a rollout steps them with, and the teacher.
+struct Fixture {
+  explicit Fixture(int n)
+      : env([this] { return std::make_unique<CountingEnv>(&executed); }, n, 1), obs(n), starts(n, 1) {
+    env.reset(3, obs.data());
+  }
   std::vector<float> executed;
-  TrainVecEnv env([&] { return std::make_unique<CountingEnv>(&executed); }, 1, 1);
-  std::vector<float> obs(1);
-  std::vector<std::uint8_t> starts(1, 1);
-  env.reset(3, obs.data());
+  TrainVecEnv env;
+  std::vector<float> obs;
+  std::vector<std::uint8_t> starts;
   TenthTeacher teacher;
+};
+
+TEST(TeacherRollout, LabelsEveryStateWithTheTeachersActionAndTheDiscountedReturn) {
+  Fixture f(1);
+  auto& [executed, env, obs, starts, teacher] = f;
   int sunk = 0;
   TeacherRollout r(env, teacher, 0.0, 1, 0.5, [&](const EpisodeEnd& e) { sunk += e.success; });
   r.collect(7, obs.data(), starts.data());
@@ -64,12 +73,8 @@ TEST(TeacherRollout, LabelsEveryStateWithTheTeachersActionAndTheDiscountedReturn
 }
 
 TEST(TeacherRollout, ADriverSailsTheTeacherStillLabelsAndNoiseIsClippedToTheBox) {
-  std::vector<float> executed;
-  TrainVecEnv env([&] { return std::make_unique<CountingEnv>(&executed); }, 2, 1);
-  std::vector<float> obs(2);
-  std::vector<std::uint8_t> starts(2, 1);
-  env.reset(3, obs.data());
-  TenthTeacher teacher;
+  Fixture f(2);
+  auto& [executed, env, obs, starts, teacher] = f;
   TeacherRollout r(env, teacher, 0.0, 1, 0.9, {});
   r.collect(4, obs.data(), starts.data(), [](const float*, int n, float* a) {
     for (int i = 0; i < n; ++i) a[i] = -0.5f;
