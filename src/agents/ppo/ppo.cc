@@ -83,14 +83,14 @@ class Ppo final : public Algorithm {
     for (const auto& p : net_->value_net->parameters()) critic.push_back(p);
     const ActFn student = [this](const float* obs, int n, float* a) { deterministic_actions(obs, n, a); };
     WarmStartResult r;
-    std::vector<float> x;
+    int seen = 0;
     const auto inputs = [&] {  // the filtered observations so far (the normaliser learns from the new ones)
-      const int rows = rollout.rows(), seen = static_cast<int>(x.size()) / od_;
-      x.insert(x.end(), rollout.observations().begin() + static_cast<std::ptrdiff_t>(seen) * od_,
-               rollout.observations().end());
-      if (obs_filter_.enabled()) obs_filter_.norm().update(x.data() + static_cast<std::ptrdiff_t>(seen) * od_, rows - seen);
-      std::vector<float> f(x.size());
-      obs_filter_.apply(x.data(), rows, f.data());
+      const float* x = rollout.observations().data();
+      const int rows = rollout.rows();
+      if (obs_filter_.enabled()) obs_filter_.norm().update(x + static_cast<std::ptrdiff_t>(seen) * od_, rows - seen);
+      seen = rows;
+      std::vector<float> f(rollout.observations().size());
+      obs_filter_.apply(x, rows, f.data());
       return torch::tensor(f).view({rows, od_});
     };
     torch::Tensor obs;
