@@ -1,6 +1,7 @@
 # brisa train: a short PPO run writes every output; --resume continues the
 # same run to a larger budget; a SAC run on Pendulum; bad arguments are
-# usage (2) or input (3) errors.
+# usage (2) or input (3) errors; a preset with a warm start (the PID's
+# labelled steps count in --steps and train.json records them).
 source "$(dirname "$0")/testlib.bash"
 
 expect_rc 0 "$BRISA" train --env CartPole-v1 --config ppo_cartpole --steps 2048 --seed 4 --out "$TMP/ppo" --quiet
@@ -29,6 +30,23 @@ PY
 
 expect_rc 0 "$BRISA" train --env Pendulum-v1 --algo sac --steps 300 --seed 1 --out "$TMP/sac" --quiet
 head -1 "$TMP/sac/progress.csv" | grep -q "critic_loss" || fail "SAC progress.csv has no critic_loss"
+
+cat > "$TMP/bc.yaml" <<'YAML'
+version: 1
+algo: ppo
+num_envs: 2
+ppo: {n_steps: 64, n_epochs: 1}
+warm_start: {teacher: pid, steps: 256, rounds: 2, action_noise: 0.1, epochs: 1}
+YAML
+expect_rc 0 "$BRISA" train --env Eboat62-v0 --config "$TMP/bc.yaml" --steps 512 --seed 1 --out "$TMP/bc" --quiet
+"$PY" - "$TMP/bc/train.json" <<'PY' || fail "train.json of a warm-started run"
+import json, sys
+t = json.load(open(sys.argv[1]))
+w = t["warm_start"]
+assert w["teacher"] == "pid" and w["teacher_steps"] == 256 and t["steps"] == 512, t
+assert w["ppo_steps"] == t["steps"] - w["teacher_steps"] and w["actor_mse"] >= 0 and w["wall_s"] <= t["wall_s"], w
+PY
+expect_rc 2 "$BRISA" train --env CartPole-v1 --config "$TMP/bc.yaml" --out "$TMP/x"   # the PID sails tasks only
 
 expect_rc 2 "$BRISA" train --env CartPole-v1 --algo dqn --out "$TMP/x"
 expect_rc 2 "$BRISA" train --env CartPole-v1 --out "$TMP/x"                        # no algorithm

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <string>
 
+#include "agents/common/train_env.h"
 #include "agents/io/agent_yaml.h"
 #include "agents/train.h"
 #include "apps/cli/cli_common.h"
@@ -76,6 +77,10 @@ int run_train(TrainArgs a, const CLI::App& cmd) {
   }
   if (!config.algo.empty() && config.algo != a.algo) {
     print_error("--algo " + a.algo + " but " + config.file + " is a " + config.algo + " config");
+    return kUsage;
+  }
+  if (config.warm_start.enabled() && agents::is_classic_env(a.env)) {
+    print_error(config.file + ": warm_start.teacher " + config.warm_start.teacher + " sails waypoint tasks, not " + a.env);
     return kUsage;
   }
   if (a.out.empty()) a.out = "out/train/" + a.env + "_" + a.algo;
