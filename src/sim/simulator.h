@@ -24,13 +24,14 @@ class Simulator {
   /// Sets the state; an active weather restarts at its time and position.
   void reset(const BoatState& s) {
     state_ = s;
+    track_.clear();
     if (weather_.active()) weather_.start(s.time_s, position(), world_);
   }
   /// Advances one physics step with the given actuator commands (the
   /// weather first moves the world to the step's start time).
   void step(const Actuation& a) {
     if (weather_.active()) weather_.advance(state_.time_s, position(), world_);
-    brisa::step(*model_, world_, a, dt_, state_, data_);
+    brisa::step(*model_, world_, a, dt_, state_, data_, &track_);
   }
   /// Sets the weather and applies it to the world at the state's time.
   void set_weather(const Weather& w) {
@@ -58,6 +59,7 @@ class Simulator {
   Weather weather_;  ///< inactive by default: the world changes only when set
   double dt_;
   BoatState state_;
+  SurfaceTrack track_;  ///< the wave surface at the strips, carried from step to step
   StepData data_;
 };
 

@@ -363,6 +363,163 @@ void surface_jets(const WaveField& w, std::span<const Vec2> points, double t, st
 
 namespace {
 
+// The tracked solver works across points (point j of a block in lane j), so
+// every sum stays in its lane: no horizontal sums. The sums of one pass at
+// the reference points P0 = x + d (Eqs. 6-7, 13-14).
+struct JetSumLanes {
+  Lanes z{}, gz_n{}, gz_e{}, zt{}, j_nn{}, j_ne{}, j_ee{}, pt_n{}, pt_e{}, s_n{}, s_e{};
+};
+JetSumLanes jet_sum_lanes(const Components& c, const PointBlock& x, const Lanes& dn, const Lanes& de) {
+  const Lanes p0n = x.north + dn;
+  const Lanes p0e = x.east + de;
+  // sin/cos first, then the sums in two groups: eleven accumulators at once
+  // would not fit the registers.
+  alignas(32) Lanes sin_th[kMax], cos_th[kMax];
+  for (int i = 0; i < c.n4; ++i) {
+    const SinCosOf<Lanes> sc = fast_sincos_quarter_turns((c.u0[i] + c.un[i] * p0n) + c.ue[i] * p0e);
+    sin_th[i] = sc.sin;
+    cos_th[i] = sc.cos;
+  }
+  JetSumLanes r;
+  for (int i = 0; i < c.n4; ++i) {
+    const double a = c.a[i];
+    r.z += a * cos_th[i];
+    r.gz_n -= (a * c.kn[i]) * sin_th[i];  // grad_P0 z = -sum a k sin th
+    r.gz_e -= (a * c.ke[i]) * sin_th[i];
+    r.zt += (a * c.omega[i]) * sin_th[i];
+    r.s_n += c.dn[i] * sin_th[i];
+    r.s_e += c.de[i] * sin_th[i];
+  }
+  for (int i = 0; i < c.n4; ++i) {
+    const double qn = c.dn[i], qe = c.de[i];
+    r.j_nn += (qn * c.kn[i]) * cos_th[i];  // I - J
+    r.j_ne += (qn * c.ke[i]) * cos_th[i];
+    r.j_ee += (qe * c.ke[i]) * cos_th[i];
+    r.pt_n += (qn * c.omega[i]) * cos_th[i];
+    r.pt_e += (qe * c.omega[i]) * cos_th[i];
+  }
+  r.j_nn = 1.0 - r.j_nn;
+  r.j_ne = -r.j_ne;
+  r.j_ee = 1.0 - r.j_ee;
+  return r;
+}
+
+// Cold start: `iterations` fixed-point iterations d <- S(x + d) from d = 0.
+void invert_lanes(const Components& c, const PointBlock& x, int iterations, Lanes& dn, Lanes& de) {
+  dn = Lanes{};
+  de = Lanes{};
+  for (int it = 0; it < iterations; ++it) {
+    Lanes sn{}, se{};
+    for (int i = 0; i < c.n4; ++i) {
+      const Lanes s = fast_sincos_quarter_turns((c.u0[i] + c.un[i] * (x.north + dn)) + c.ue[i] * (x.east + de)).sin;
+      sn += c.dn[i] * s;
+      se += c.de[i] * s;
+    }
+    dn = sn;
+    de = se;
+  }
+}
+
+Lanes abs_lanes(const Lanes& v) { return v < 0.0 ? -v : v; }
+bool any_above(const Lanes& v, double limit) { return v[0] > limit || v[1] > limit || v[2] > limit || v[3] > limit; }
+
+}  // namespace
+
+namespace {
+
+void tracked_jets(const WaveField& w, const Components& c, std::span<const PointBlock> points, SurfaceTrack& track,
+                  std::span<SurfaceJetBlock> out) {
+  const int blocks = static_cast<int>(std::min({points.size(), out.size(), std::size_t{SurfaceTrack::kMaxBlocks}}));
+  if (c.n4 == 0 || !inverts(c, 1)) {  // calm, or no displacement: one pass at x is exact
+    for (int b = 0; b < blocks; ++b) {
+      const JetSumLanes j = jet_sum_lanes(c, points[b], Lanes{}, Lanes{});
+      const Lanes inv_det = 1.0 / (j.j_nn * j.j_ee - j.j_ne * j.j_ne);
+      out[b] = {j.z, (j.gz_n * j.j_ee - j.gz_e * j.j_ne) * inv_det, (j.gz_e * j.j_nn - j.gz_n * j.j_ne) * inv_det, j.zt};
+    }
+    track.clear();
+    return;
+  }
+  double k_max = 0.0;
+  for (int i = 0; i < c.n4; ++i) k_max = std::max(k_max, c.kmag[i]);
+  const double tolerance_m = kTrackedPhaseTolerance / k_max;
+  constexpr double kColdTolerance = 1e-2;  // from a cold start: one pass more (quadratic convergence)
+  const double far_m = 1.0 / k_max;  // a first Newton step beyond a radian of the shortest wave: a stale track
+  const int warm = track.blocks == blocks ? std::min(track.history, 3) : 0;
+  track.passes = 0;
+  for (int b = 0; b < blocks; ++b) {
+    const PointBlock& x = points[b];
+    const auto& dn_h = track.dn;
+    const auto& de_h = track.de;
+    Lanes dn, de;
+    double tol = tolerance_m;
+    if (warm == 3) {  // quadratic extrapolation: error O(dt^3)
+      dn = 3.0 * (dn_h[0][b] - dn_h[1][b]) + dn_h[2][b];
+      de = 3.0 * (de_h[0][b] - de_h[1][b]) + de_h[2][b];
+    } else if (warm == 2) {
+      dn = 2.0 * dn_h[0][b] - dn_h[1][b];
+      de = 2.0 * de_h[0][b] - de_h[1][b];
+    } else if (warm == 1) {
+      dn = dn_h[0][b];
+      de = de_h[0][b];
+    } else {
+      invert_lanes(c, x, w.inversion_iterations, dn, de);
+      tol = kColdTolerance * tolerance_m;
+    }
+    Lanes open = Lanes{} + 1.0;  // 1 in the lanes still iterating
+    for (int pass = 1; pass <= kTrackedMaxPasses; ++pass) {
+      const JetSumLanes j = jet_sum_lanes(c, x, dn, de);
+      ++track.passes;
+      const Lanes inv_det = 1.0 / (j.j_nn * j.j_ee - j.j_ne * j.j_ne);  // det J >= (1 - Q)^2 > 0
+      // Newton: step = -J^-1 (d - S)
+      const Lanes rn = dn - j.s_n;
+      const Lanes re = de - j.s_e;
+      const Lanes step_n = (j.j_ne * re - j.j_ee * rn) * inv_det;
+      const Lanes step_e = (j.j_ne * rn - j.j_nn * re) * inv_det;
+      const Lanes size = abs_lanes(step_n) > abs_lanes(step_e) ? abs_lanes(step_n) : abs_lanes(step_e);
+      if (pass == 1 && warm > 0 && any_above(size, far_m)) {
+        invert_lanes(c, x, w.inversion_iterations, dn, de);  // restart cold
+        tol = kColdTolerance * tolerance_m;
+        continue;
+      }
+      // The jet of the surface point over P0 = x + d, moved to x to first order:
+      // zeta(x) = z + grad_P0 z . step; slopes grad_P0 z^T J^-1; Eq. 14 for the rate.
+      const Lanes slope_n = (j.gz_n * j.j_ee - j.gz_e * j.j_ne) * inv_det;
+      const Lanes slope_e = (j.gz_e * j.j_nn - j.gz_n * j.j_ne) * inv_det;
+      const SurfaceJetBlock jet{j.z + (j.gz_n * step_n + j.gz_e * step_e), slope_n, slope_e,
+                                j.zt - (slope_n * j.pt_n + slope_e * j.pt_e)};
+      const auto take = open != 0.0;  // lanes whose result this pass sets
+      SurfaceJetBlock& o = out[b];
+      o.zeta = take ? jet.zeta : o.zeta;
+      o.dzeta_dn = take ? jet.dzeta_dn : o.dzeta_dn;
+      o.dzeta_de = take ? jet.dzeta_de : o.dzeta_de;
+      o.dzeta_dt = take ? jet.dzeta_dt : o.dzeta_dt;
+      dn = take ? dn + step_n : dn;
+      de = take ? de + step_e : de;
+      open = size > tol ? open : Lanes{};
+      if (!any_above(open, 0.5)) break;
+    }
+    for (int h = 2; h > 0; --h) {
+      track.dn[h][b] = track.dn[h - 1][b];
+      track.de[h][b] = track.de[h - 1][b];
+    }
+    track.dn[0][b] = dn;
+    track.de[0][b] = de;
+  }
+  track.blocks = blocks;
+  track.history = std::min(warm + 1, 3);
+}
+
+}  // namespace
+
+void surface_jets_tracked(const WaveField& w, std::span<const PointBlock> points, double t, SurfaceTrack& track,
+                          std::span<SurfaceJetBlock> out) {
+  Components c;
+  prepare<true, false>(&w, t, &c, nullptr, 0.0, 0.0);
+  tracked_jets(w, c, points, track, out);
+}
+
+namespace {
+
 // Airy deep water at the reference point x + d, depth below the local surface:
 // u = a w khat cos th e^{-k depth}, w_up = a w sin th e^{-k depth}; NED down = -up.
 Vec3 velocity_at(const Components& c, const PointPhases& p, const OffsetLanes& d, bool at_x, double depth) {
@@ -399,10 +556,10 @@ Vec3 orbital_velocity_linear(const WaveField& w, double north, double east, doub
   return velocity_at(c, p, invert(c, p, 0), !inverts(c, 0), std::max(depth_m, 0.0));
 }
 
-void orbital_velocities_linear(const WaveField& w, std::span<const Vec3> points, double t, std::span<Vec3> out) {
+namespace {
+
+void linear_velocities(const Components& c, std::span<const Vec3> points, std::span<Vec3> out) {
   const std::size_t count = std::min(points.size(), out.size());
-  Components c;
-  prepare<true, false>(&w, t, &c, nullptr, 0.0, 0.0);
   for (std::size_t k = 0; k < count; ++k) {
     if (c.n4 == 0) {
       out[k] = Vec3::Zero();
@@ -412,6 +569,22 @@ void orbital_velocities_linear(const WaveField& w, std::span<const Vec3> points,
     point_phases(&c, points[k].x(), points[k].y(), &p);
     out[k] = velocity_at(c, p, invert(c, p, 0), !inverts(c, 0), std::max(points[k].z(), 0.0));
   }
+}
+
+}  // namespace
+
+void orbital_velocities_linear(const WaveField& w, std::span<const Vec3> points, double t, std::span<Vec3> out) {
+  Components c;
+  prepare<true, false>(&w, t, &c, nullptr, 0.0, 0.0);
+  linear_velocities(c, points, out);
+}
+
+void sea_at_boat(const WaveField& w, double t, std::span<const PointBlock> strips, SurfaceTrack& track,
+                 std::span<SurfaceJetBlock> jets, std::span<const Vec3> foils, std::span<Vec3> foil_velocities) {
+  Components c;
+  prepare<true, false>(&w, t, &c, nullptr, 0.0, 0.0);
+  tracked_jets(w, c, strips, track, jets);
+  linear_velocities(c, foils, foil_velocities);
 }
 
 Vec3 orbital_velocity_at(const WaveField& w, double north, double east, double down_m, double t) {

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <span>
 
+#include "core/fast_trig.h"
 #include "core/types.h"
 
 namespace brisa {
@@ -87,6 +88,45 @@ SurfaceJet surface_jet(const WaveField& w, double north, double east, double t);
 /// min(points.size(), out.size()) entries.
 void surface_jets(const WaveField& w, std::span<const Vec2> points, double t, std::span<SurfaceJet> out);
 
+/// The reference offsets d = P0 - x of points followed from one call to the
+/// next (the hull strips, step after step), in blocks of four lanes: the warm
+/// start of surface_jets_tracked(). Plain data, copied with its owner;
+/// clear() after anything but a regular step (reset, teleport) makes the next
+/// call cold (a stale track is detected and costs passes, not accuracy).
+struct SurfaceTrack {
+  static constexpr int kMaxBlocks = 8;  ///< 32 points
+  int blocks = 0;   ///< block count of the stored offsets
+  int history = 0;  ///< calls stored (0: cold start; up to 3)
+  int passes = 0;   ///< Newton passes of the last call, summed over blocks (cold iterations not counted)
+  /// Offsets of the last three calls [m]: [0] the last, [1] the one before, [2] before that.
+  std::array<std::array<Double4, kMaxBlocks>, 3> dn, de;
+  void clear() { history = 0; }
+};
+
+/// Four points in the lanes of Double4 (the points of a block; idle lanes
+/// may repeat any point), and their surface jets.
+struct PointBlock {
+  Double4 north, east;
+};
+struct SurfaceJetBlock {
+  Double4 zeta, dzeta_dn, dzeta_de, dzeta_dt;
+};
+
+/// surface_jets for tracked points, solved by Newton's method instead of a
+/// fixed number of fixed-point iterations: F(d) = d - S(x + d) = 0, with
+/// J = dP/dP0 from the same pass as the jet. The first guess extrapolates the
+/// track's last offsets in time (quadratic from three, linear from two; a cold
+/// start takes inversion_iterations fixed-point iterations first). Passes
+/// repeat until the Newton step moves the shortest wave's phase by at most
+/// kTrackedPhaseTolerance rad (a hundredth of it from a cold start; at most
+/// kTrackedMaxPasses); the jet of the last pass is that of the surface point
+/// over x + r (r the residual), moved to x to first order. Solves min(points, out) blocks (at most
+/// SurfaceTrack::kMaxBlocks) and writes their offsets back into track.
+inline constexpr double kTrackedPhaseTolerance = 5e-3;
+inline constexpr int kTrackedMaxPasses = 8;
+void surface_jets_tracked(const WaveField& w, std::span<const PointBlock> points, double t, SurfaceTrack& track,
+                          std::span<SurfaceJetBlock> out);
+
 /// Water-particle velocity (NED) at a horizontal point and depth below the
 /// local surface [m >= 0], deep-water decay e^{-k depth}.
 /// Linear (Airy) kinematics at the phase of the inverted reference point:
@@ -103,6 +143,12 @@ Vec3 orbital_velocity_linear(const WaveField& w, double north, double east, doub
 /// orbital_velocity_linear at several NED points (north, east, depth) at one
 /// time, sharing the per-time setup: the same bits as single calls.
 void orbital_velocities_linear(const WaveField& w, std::span<const Vec3> points, double t, std::span<Vec3> out);
+
+/// The sea at one boat for one physics step, from one setup of the
+/// components: surface_jets_tracked at the hull strips and
+/// orbital_velocities_linear at the underwater foils (the same results).
+void sea_at_boat(const WaveField& w, double t, std::span<const PointBlock> strips, SurfaceTrack& track,
+                 std::span<SurfaceJetBlock> jets, std::span<const Vec3> foils, std::span<Vec3> foil_velocities);
 
 /// orbital_velocity at the NED point (north, east, down): the depth below the
 /// local surface is down + zeta(north, east) (clamped >= 0). One inversion

@@ -51,7 +51,8 @@ inline Mat3 rotation(const Angles& a) { return rzyx_from(a.cphi, a.sphi, a.cth, 
 
 }  // namespace
 
-void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, StepCache& c) {
+void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, StepCache& c,
+                        SurfaceTrack* track) {
   const Angles an = angles(s);
   const Mat3 R = rotation(an);
   c.t0 = s.time_s;
@@ -89,25 +90,28 @@ void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, 
   Vec3 water_rudder = w.current.velocity_n, water_keel = w.current.velocity_n;
   c.surface = w.waves.n > 0;
   if (c.surface) {
-    std::array<Vec2, BoatModel::kMaxStrips> p0;
-    std::array<SurfaceJet, BoatModel::kMaxStrips> jet;
-    const auto n = static_cast<std::size_t>(m.n_strips);
-    for (std::size_t k = 0; k < n; ++k) p0[k] = point_position_n(s, R, m.strip_pos[k]).head<2>();
-    surface_jets(w.waves, std::span<const Vec2>(p0.data(), n), s.time_s, std::span<SurfaceJet>(jet.data(), n));
-    for (std::size_t k = 0; k < n; ++k) {
-      StepCache::StripBlock& b = c.strips[k / 4];
-      const std::size_t j = k % 4;
-      b.p0n[j] = p0[k].x();
-      b.p0e[j] = p0[k].y();
-      b.zeta[j] = jet[k].zeta;
-      b.dzeta_dn[j] = jet[k].dzeta_dn;
-      b.dzeta_de[j] = jet[k].dzeta_de;
-      b.dzeta_dt[j] = jet[k].dzeta_dt;
+    std::array<PointBlock, BoatModel::kMaxStrips / 4> p0;
+    std::array<SurfaceJetBlock, BoatModel::kMaxStrips / 4> jet;
+    for (int i = 0; i < c.strip_blocks; ++i) {  // NED positions, lanes as the strips
+      StepCache::StripBlock& b = c.strips[static_cast<std::size_t>(i)];
+      b.p0n = s.eta[0] + R(0, 0) * b.x + R(0, 1) * b.y + R(0, 2) * b.z;
+      b.p0e = s.eta[1] + R(1, 0) * b.x + R(1, 1) * b.y + R(1, 2) * b.z;
+      p0[static_cast<std::size_t>(i)] = PointBlock{b.p0n, b.p0e};
     }
-    // linear (Airy) kinematics at the foil: orbital velocity decays with depth below still water
+    const auto blocks = static_cast<std::size_t>(c.strip_blocks);
+    // linear (Airy) kinematics at the foils: orbital velocity decays with depth below still water
     const Vec3 foils[2] = {point_position_n(s, R, m.rudder_cp), point_position_n(s, R, m.keel_cp)};
     Vec3 orbital[2];
-    orbital_velocities_linear(w.waves, foils, s.time_s, orbital);
+    SurfaceTrack cold;
+    sea_at_boat(w.waves, s.time_s, std::span<const PointBlock>(p0.data(), blocks), track ? *track : cold,
+                std::span<SurfaceJetBlock>(jet.data(), blocks), foils, orbital);
+    for (std::size_t i = 0; i < blocks; ++i) {
+      StepCache::StripBlock& b = c.strips[i];
+      b.zeta = jet[i].zeta;
+      b.dzeta_dn = jet[i].dzeta_dn;
+      b.dzeta_de = jet[i].dzeta_de;
+      b.dzeta_dt = jet[i].dzeta_dt;
+    }
     water_rudder += orbital[0];
     water_keel += orbital[1];
   }

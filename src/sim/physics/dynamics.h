@@ -49,8 +49,11 @@ struct StepCache {
   double windage_shear = 1.0;      ///< wind profile factor at the centre of windage
 };
 
-/// Fills the cache for state s.
-void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, StepCache& c);
+/// Fills the cache for state s. The surface at the strips is solved from the
+/// track's warm start and written back to it (surface_jets_tracked); without
+/// a track, from a cold start.
+void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, StepCache& c,
+                        SurfaceTrack* track = nullptr);
 
 /// Computes all forces and the state derivative at state s with the cache
 /// of the current step.

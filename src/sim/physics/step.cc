@@ -62,7 +62,7 @@ bool state_ok(const BoatState& s, const DivergenceLimits& lim) {
 }
 
 void step(const BoatModel& m, const World& w, const Actuation& a, double dt, BoatState& s,
-          StepData& d) {
+          StepData& d, SurfaceTrack* track) {
   if (s.diverged) return;
   if (!state_ok(s)) {  // bad state handed in: flag it, never evaluate it
     s.diverged = true;
@@ -72,7 +72,7 @@ void step(const BoatModel& m, const World& w, const Actuation& a, double dt, Boa
   apply_actuators(m, a, dt, s);
 
   StepCache c;
-  prepare_step_cache(m, w, s, c);
+  prepare_step_cache(m, w, s, c, track);
 
   // classic RK4 (actuator positions held over the step)
   BoatState x = s;
@@ -101,6 +101,7 @@ void step(const BoatModel& m, const World& w, const Actuation& a, double dt, Boa
     s = start;
     s.rng = rng;
     s.diverged = true;
+    if (track) track->clear();
   }
 }
 

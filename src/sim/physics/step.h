@@ -21,9 +21,11 @@ struct DivergenceLimits {
 
 /// Advances s by dt. d holds the forces of the first RK4 stage (the state at
 /// the start of the step). A diverged state is restored to its last finite
-/// value, flagged with s.diverged, and no longer advances.
+/// value, flagged with s.diverged, and no longer advances. track (optional)
+/// carries the wave-surface solution at the strips from step to step: the
+/// same trajectory to the inversion's tolerance, at a third of the cost.
 void step(const BoatModel& m, const World& w, const Actuation& a, double dt, BoatState& s,
-          StepData& d);
+          StepData& d, SurfaceTrack* track = nullptr);
 
 /// True when the state is finite and inside the limits.
 bool state_ok(const BoatState& s, const DivergenceLimits& lim = {});

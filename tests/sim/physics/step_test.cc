@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 
 #include "core/units.h"
+#include "sim/bench_condition.h"
 #include "sim/physics/hull.h"
 #include "support/eboat.h"
 
@@ -63,6 +65,48 @@ TEST(Step, SameInputsGiveSameBits) {
   const BoatState a = final_state(), b = final_state();
   EXPECT_EQ(std::memcmp(a.eta.data(), b.eta.data(), sizeof(double) * 6), 0);
   EXPECT_EQ(std::memcmp(a.nu.data(), b.nu.data(), sizeof(double) * 6), 0);
+}
+
+// In waves the Simulator carries the strips' surface solution from step to
+// step (SurfaceTrack, docs/waves.md Eq. 12b): the trajectory equals that of
+// steps solving the surface from scratch to the inversion's tolerance, one
+// Newton pass per step; reset() starts cold, so a reset run repeats a fresh one.
+TEST(Step, TrackedSurfaceGivesTheColdStartTrajectoryAndResetRestartsIt) {
+  const BenchCondition c = make_bench_condition(eboat(), 8, 0);
+  Simulator sim = bench_simulator(eboat(), c);
+  BoatState cold = c.state;
+  StepData d;
+  int passes = 0;
+  for (int i = 0; i < 3000; ++i) {
+    sim.step(c.command);
+    step(eboat(), c.world, c.command, c.dt_s, cold, d);  // no track: cold every step
+  }
+  const BoatState& warm = sim.state();
+  const double position_diff = (warm.eta - cold.eta).head<3>().cwiseAbs().maxCoeff();
+  const double angle_diff = (warm.eta - cold.eta).tail<3>().cwiseAbs().maxCoeff();
+  std::printf("after 30 s in waves: tracked vs cold-start position %.2e m, angles %.2e rad\n", position_diff,
+              angle_diff);
+  EXPECT_LT(position_diff, 5e-5);  // 60 m sailed
+  EXPECT_LT(angle_diff, 1e-6);
+  EXPECT_GT(position_diff + angle_diff, 0.0);  // the two solvers do differ (at the tolerance)
+
+  SurfaceTrack track;
+  BoatState s = sim.state();
+  for (int i = 0; i < 10; ++i) {
+    step(eboat(), c.world, c.command, c.dt_s, s, d, &track);
+    if (i >= 3) passes += track.passes;
+  }
+  EXPECT_EQ(passes, 7);  // one block of four strips, one pass per step once warm
+
+  Simulator again = bench_simulator(eboat(), c);
+  for (int i = 0; i < 100; ++i) again.step(c.command);
+  again.reset(c.state);
+  Simulator fresh = bench_simulator(eboat(), c);
+  for (int i = 0; i < 100; ++i) {
+    again.step(c.command);
+    fresh.step(c.command);
+  }
+  EXPECT_EQ(std::memcmp(again.state().eta.data(), fresh.state().eta.data(), sizeof(double) * 6), 0);
 }
 
 TEST(Step, BoomStaysWithinTheSheetLimit) {
