@@ -103,8 +103,8 @@ void BM_WavesFiveJetsBatch(benchmark::State& state) {
 }
 BENCHMARK(BM_WavesFiveJetsBatch)->Args({8, 3});
 
-// The wave work of one physics step as src/sim/physics/dynamics.cc does it
-// today (prepare_step_cache: 5 jets, 2 x (elevation + orbital velocity)), and
+// The wave work of one physics step as src/sim/physics/dynamics.cc first did
+// it (prepare_step_cache: 5 jets, 2 x (elevation + orbital velocity)), and
 // with the batch/combined calls.
 void BM_WavesStepCacheToday(benchmark::State& state) {
   const WaveField w = bench_field(state);
@@ -135,6 +135,32 @@ void BM_WavesStepCacheBatched(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_WavesStepCacheBatched)->Args({8, 3});
+
+// The wave work of one physics step as src/sim/physics/dynamics.cc does it
+// now (sea_at_boat): the 4 hull strips tracked from step to step (Newton,
+// warm start; the points move 0.03 m and the time 0.01 s per call) and the
+// 2 foils' linear orbital velocities.
+void BM_WavesStepCacheTracked(benchmark::State& state) {
+  const WaveField w = bench_field(state);
+  Probe p;
+  std::array<PointBlock, 1> strips{PointBlock{Double4{p.north[0], p.north[1], p.north[2], p.north[3]},
+                                              Double4{p.east[0], p.east[1], p.east[2], p.east[3]}}};
+  const std::array<Vec3, 2> foils{Vec3(p.north[5], p.east[5], 0.3), Vec3(p.north[6], p.east[6], 0.6)};
+  std::array<SurfaceJetBlock, 1> jets;
+  std::array<Vec3, 2> velocity;
+  SurfaceTrack track;
+  double t = p.t;
+  for (auto _ : state) {
+    sea_at_boat(w, t, strips, track, jets, foils, velocity);
+    benchmark::DoNotOptimize(jets.data());
+    benchmark::DoNotOptimize(velocity.data());
+    benchmark::ClobberMemory();
+    strips[0].north += 0.03;
+    t += 0.01;
+  }
+  state.counters["passes"] = track.passes;
+}
+BENCHMARK(BM_WavesStepCacheTracked)->Args({8, 3});
 
 // Sine and cosine of 64 phases, fast vs libm.
 void BM_FastSincos64(benchmark::State& state) {
