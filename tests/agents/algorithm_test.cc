@@ -137,5 +137,35 @@ TEST(WarmStart, PpoClonesTheTeacherAndCountsItsSteps) {
   EXPECT_THROW(sac->warm_start(teacher, w), std::invalid_argument);
 }
 
+// The PID's clone on Eboat62-v0 is the same on one env thread as on two (and
+// so is PPO's next update), and the rounds end in whole vector steps: 5
+// steps in 4 rounds of 2 envs take 6, not a vector step for every round.
+TEST(WarmStart, ThePidsCloneDoesNotDependOnThreadsAndRoundsEndInWholeVectorSteps) {
+  const AgentConfig c = small_config("ppo");
+  WarmStartConfig w;
+  w.teacher = "pid";
+  w.steps = 400;
+  w.rounds = 2;
+  w.action_noise = 0.1;
+  std::vector<double> sums;
+  for (int threads : {1, 2}) {
+    TrainVecEnv env(train_env_factory("Eboat62-v0"), 2, threads);
+    auto a = make("ppo", c, env);
+    EXPECT_EQ(a->warm_start(*make_teacher("pid", "Eboat62-v0", "", 2), w).teacher_steps, 400);
+    sums.push_back(a->parameter_checksum());
+    a->iterate(100000);
+    sums.push_back(a->parameter_checksum());
+  }
+  EXPECT_EQ(sums[0], sums[2]);
+  EXPECT_EQ(sums[1], sums[3]);
+
+  w.steps = 5;
+  w.rounds = 4;
+  TrainVecEnv env(train_env_factory("Eboat62-v0"), 2, 1);
+  auto a = make("ppo", c, env);
+  EXPECT_EQ(a->warm_start(*make_teacher("pid", "Eboat62-v0", "", 2), w).teacher_steps, 6);
+  EXPECT_EQ(a->timesteps(), 6);
+}
+
 }  // namespace
 }  // namespace brisa::agents

@@ -95,8 +95,10 @@ class Ppo final : public Algorithm {
     };
     torch::Tensor obs;
     for (int round = 0; round < w.rounds; ++round) {
-      const long steps = round + 1 == w.rounds ? w.steps - rollout.steps() : w.steps / w.rounds;
-      rollout.collect(steps, raw_obs_.data(), starts_.data(), round == 0 ? ActFn{} : student);
+      // Round k ends at (k + 1) / rounds of the steps, in whole vector steps.
+      const long end = (static_cast<long>(w.steps) * (round + 1) / w.rounds + n_ - 1) / n_ * n_;
+      if (end > rollout.steps())
+        rollout.collect(end - rollout.steps(), raw_obs_.data(), starts_.data(), round == 0 ? ActFn{} : student);
       obs = inputs();
       const auto labels = torch::tensor(rollout.teacher_actions()).view({rollout.rows(), ad_});
       r.actor_mse = fit_mse(actor, [this](const torch::Tensor& o) { return net_->action_head(o); }, obs, labels, fit, gen_);
