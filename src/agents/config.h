@@ -95,6 +95,7 @@ struct WarmStartConfig {
   int epochs = 10;
   int batch_size = 256;
   double learning_rate = 1e-3;  ///< Adam, for both fits
+  int line = 0;                 ///< of the block in AgentConfig::file (0: none), for errors
   bool enabled() const { return !teacher.empty(); }
 };
 template <class V> void visit(V& v, WarmStartConfig& p) {

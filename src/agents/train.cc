@@ -34,6 +34,9 @@ TrainResult train(const TrainOptions& o, const AgentConfig& config) {
   const long start_steps = algo->timesteps();
   TrainResult r;
   if (config.warm_start.enabled() && !o.resume) {
+    if (config.warm_start.steps > o.total_steps)
+      throw std::invalid_argument("warm_start.steps " + std::to_string(config.warm_start.steps) + " > the run's " +
+                                  std::to_string(o.total_steps) + " steps, which count them");
     const auto teacher = make_teacher(config.warm_start.teacher, o.env_id, o.overrides, num_envs);
     r.warm_start = algo->warm_start(*teacher, config.warm_start);
     const WarmStartResult& w = r.warm_start;

@@ -1,7 +1,8 @@
 # brisa train: a short PPO run writes every output; --resume continues the
 # same run to a larger budget; a SAC run on Pendulum; bad arguments are
 # usage (2) or input (3) errors; a preset with a warm start (the PID's
-# labelled steps count in --steps and train.json records them).
+# labelled steps count in --steps and train.json records them, also after
+# --resume).
 source "$(dirname "$0")/testlib.bash"
 
 expect_rc 0 "$BRISA" train --env CartPole-v1 --config ppo_cartpole --steps 2048 --seed 4 --out "$TMP/ppo" --quiet
@@ -46,7 +47,20 @@ w = t["warm_start"]
 assert w["teacher"] == "pid" and w["teacher_steps"] == 256 and t["steps"] == 512, t
 assert w["ppo_steps"] == t["steps"] - w["teacher_steps"] and w["actor_mse"] >= 0 and w["wall_s"] <= t["wall_s"], w
 PY
+expect_rc 0 "$BRISA" train --resume "$TMP/bc" --steps 640 --quiet   # keeps the record, counts PPO's new steps
+"$PY" - "$TMP/bc/train.json" <<'PY' || fail "train.json of a resumed warm-started run"
+import json, sys
+t = json.load(open(sys.argv[1]))
+w = t["warm_start"]
+assert t["resumed"] and t["steps"] == 640 and w["teacher_steps"] == 256 and w["ppo_steps"] == 384, t
+PY
 expect_rc 2 "$BRISA" train --env CartPole-v1 --config "$TMP/bc.yaml" --out "$TMP/x"   # the PID sails tasks only
+expect_in "$ERR" "bc.yaml:5: warm_start.teacher = pid: sails waypoint tasks, not CartPole-v1"
+expect_rc 2 "$BRISA" train --env Eboat62-v0 --config "$TMP/bc.yaml" --steps 255 --out "$TMP/x"   # within --steps
+expect_in "$ERR" "bc.yaml:5: warm_start.steps = 256: more than --steps 255"
+grep -v '^algo' "$TMP/bc.yaml" > "$TMP/bc_any.yaml"
+expect_rc 2 "$BRISA" train --env Eboat62-v0 --algo sac --config "$TMP/bc_any.yaml" --out "$TMP/x"   # PPO only
+expect_in "$ERR" "warm_start = pid: only PPO has a warm start, not --algo sac"
 
 expect_rc 2 "$BRISA" train --env CartPole-v1 --algo dqn --out "$TMP/x"
 expect_rc 2 "$BRISA" train --env CartPole-v1 --out "$TMP/x"                        # no algorithm

@@ -28,6 +28,7 @@ AgentConfig parse_agent_config(const std::string& text, const std::string& file)
     d.add(d.line_of("algo"), "algo", c.algo, "must be ppo or sac");
   if (c.net.activation != "" && c.net.activation != "tanh" && c.net.activation != "relu")
     d.add(d.line_of("net.activation"), "net.activation", c.net.activation, "must be tanh or relu");
+  c.warm_start.line = d.line_of("warm_start");
   const WarmStartConfig& w = c.warm_start;
   if (!w.teacher.empty() && w.teacher != "pid")
     d.add(d.line_of("warm_start.teacher"), "warm_start.teacher", w.teacher, "must be pid");

@@ -17,6 +17,7 @@
 #include "apps/cli/cli_common.h"
 #include "apps/cli/machine_info.h"
 #include "apps/cli/output_dir.h"
+#include "core/error.h"
 
 namespace brisa::cli {
 
@@ -59,6 +60,28 @@ std::string plot_learning_curve(const std::string& dir) {
   return rc == 0 ? "" : "python3 -m brisa.learning_curve failed (exit " + std::to_string(rc) + ")";
 }
 
+// The warm_start record of DIR/train.json (null when there is none).
+Json recorded_warm_start(const std::string& dir) {
+  std::ifstream f(dir + "/train.json");
+  const Json t = f ? Json::parse(f, nullptr, false) : Json();
+  return t.is_object() && t.contains("warm_start") ? t["warm_start"] : Json();
+}
+
+// Why the preset's warm start cannot run as asked, as "file:line: key =
+// value: rule"; "" when it can (or there is none).
+std::string warm_start_problem(const agents::AgentConfig& c, const TrainArgs& a) {
+  const agents::WarmStartConfig& w = c.warm_start;
+  const auto at = [&](const std::string& key, const std::string& value, const std::string& rule) {
+    return Diagnostic{c.file, w.line, key, value, rule}.to_string();
+  };
+  if (!w.enabled()) return "";
+  if (a.algo != "ppo") return at("warm_start", w.teacher, "only PPO has a warm start, not --algo " + a.algo);
+  if (agents::is_classic_env(a.env)) return at("warm_start.teacher", w.teacher, "sails waypoint tasks, not " + a.env);
+  if (a.resume.empty() && w.steps > a.steps)
+    return at("warm_start.steps", std::to_string(w.steps), "more than --steps " + std::to_string(a.steps) + ", which count them");
+  return "";
+}
+
 int run_train(TrainArgs a, const CLI::App& cmd) {
   if (!a.resume.empty()) {
     merge_run_file(a, cmd);
@@ -79,8 +102,8 @@ int run_train(TrainArgs a, const CLI::App& cmd) {
     print_error("--algo " + a.algo + " but " + config.file + " is a " + config.algo + " config");
     return kUsage;
   }
-  if (config.warm_start.enabled() && agents::is_classic_env(a.env)) {
-    print_error(config.file + ": warm_start.teacher " + config.warm_start.teacher + " sails waypoint tasks, not " + a.env);
+  if (const std::string problem = warm_start_problem(config, a); !problem.empty()) {
+    print_error(problem);
     return kUsage;
   }
   if (a.out.empty()) a.out = "out/train/" + a.env + "_" + a.algo;
@@ -113,12 +136,16 @@ int run_train(TrainArgs a, const CLI::App& cmd) {
             {"threads", r.threads}, {"machine", {{"cpu", m.cpu}, {"cores", m.cores}}}, {"brisa", BRISA_VERSION},
             {"train_episodes", r.episodes}, {"train_mean_return_last100", r.mean_return},
             {"train_mean_length_last100", r.mean_length}, {"train_success_rate_last100", r.success_rate}};
+  Json warm = o.resume ? recorded_warm_start(out) : Json();  // --resume does not repeat it
   if (r.warm_start.teacher_steps > 0) {
     const agents::WarmStartResult& w = r.warm_start;
-    j["warm_start"] = {{"teacher", config.warm_start.teacher}, {"teacher_steps", w.teacher_steps},
-                       {"ppo_steps", r.timesteps - w.teacher_steps}, {"wall_s", w.wall_s},
-                       {"episodes", w.episodes}, {"successes", w.successes}, {"actor_mse", w.actor_mse},
-                       {"critic_mse", w.critic_mse}};
+    warm = {{"teacher", config.warm_start.teacher}, {"teacher_steps", w.teacher_steps}, {"ppo_steps", 0},
+            {"wall_s", w.wall_s}, {"episodes", w.episodes}, {"successes", w.successes}, {"actor_mse", w.actor_mse},
+            {"critic_mse", w.critic_mse}};
+  }
+  if (warm.is_object()) {
+    warm["ppo_steps"] = r.timesteps - warm.value("teacher_steps", 0L);
+    j["warm_start"] = warm;
   }
   write_text_file(out + "/train.json", j.dump(2) + "\n");
   const std::string plot = plot_learning_curve(out);
