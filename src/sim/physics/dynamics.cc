@@ -132,7 +132,9 @@ namespace {
 
 // The state derivative into out and, with kTerms, every force term into *d
 // (see forward()); without, d is unused (the inner RK4 stages). The total
-// wrench is summed in the same order either way, so both give the same bits.
+// wrench is summed in the same order either way; with FMA contraction the two
+// instantiations may still round differently in the last bits (measured: the
+// bench condition's north position after 5000 steps moves by 3e-14 m).
 template <bool kTerms>
 inline __attribute__((always_inline)) void evaluate_forces(const BoatModel& m, const World& w,
                                                            const BoatState& s, const StepCache& c,

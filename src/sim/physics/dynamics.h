@@ -60,8 +60,8 @@ void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, 
 void forward(const BoatModel& m, const World& w, const BoatState& s, const StepCache& cache,
              StepData& d);
 
-/// The state derivative only, for the inner RK4 stages: the same numbers as
-/// forward() without keeping the force terms.
+/// The state derivative only, for the inner RK4 stages: the same equations as
+/// forward() without keeping the force terms (equal to rounding).
 struct StateDerivative {
   Vec6 eta_dot, nu_dot;
   double boom_accel;
