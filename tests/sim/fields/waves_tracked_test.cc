@@ -169,5 +169,25 @@ TEST(WaveTracked, SameInputsGiveTheSameBits) {
   }
 }
 
+// sea_at_boat = surface_jets_tracked + orbital_velocities_linear, bit for bit.
+TEST(WaveTracked, SeaAtBoatIsTheTwoCallsInOne) {
+  const WaveField w = make_wave_field(sea());
+  SurfaceTrack a, b;
+  const std::array<Vec3, 2> foils{Vec3(0.5, 1.0, 0.3), Vec3(1.2, 1.1, 0.6)};
+  for (int k = 0; k < 20; ++k) {
+    const std::array<PointBlock, 1> x{strips_at(0.03 * k, 0.01 * k)};
+    std::array<SurfaceJetBlock, 1> ja, jb;
+    std::array<Vec3, 2> va, vb;
+    sea_at_boat(w, 0.01 * k, x, a, ja, foils, va);
+    surface_jets_tracked(w, x, 0.01 * k, b, jb);
+    orbital_velocities_linear(w, foils, 0.01 * k, vb);
+    for (int l = 0; l < 4; ++l) {
+      ASSERT_EQ(ja[0].zeta[l], jb[0].zeta[l]);
+      ASSERT_EQ(ja[0].dzeta_dt[l], jb[0].dzeta_dt[l]);
+    }
+    for (int f = 0; f < 2; ++f) ASSERT_EQ(va[f], vb[f]);
+  }
+}
+
 }  // namespace
 }  // namespace brisa
