@@ -430,12 +430,8 @@ namespace {
 void tracked_jets(const WaveField& w, const Components& c, std::span<const PointBlock> points, SurfaceTrack& track,
                   std::span<SurfaceJetBlock> out) {
   const int blocks = static_cast<int>(std::min({points.size(), out.size(), std::size_t{SurfaceTrack::kMaxBlocks}}));
-  if (c.n4 == 0 || !inverts(c, 1)) {  // calm, or no displacement: one pass at x is exact
-    for (int b = 0; b < blocks; ++b) {
-      const JetSumLanes j = jet_sum_lanes(c, points[b], Lanes{}, Lanes{});
-      const Lanes inv_det = 1.0 / (j.j_nn * j.j_ee - j.j_ne * j.j_ne);
-      out[b] = {j.z, (j.gz_n * j.j_ee - j.gz_e * j.j_ne) * inv_det, (j.gz_e * j.j_nn - j.gz_n * j.j_ne) * inv_det, j.zt};
-    }
+  if (c.n4 == 0) {  // calm (without displacement the passes below stop at the first: step 0)
+    std::fill_n(out.begin(), blocks, SurfaceJetBlock{});
     track.clear();
     return;
   }

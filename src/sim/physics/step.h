@@ -23,7 +23,8 @@ struct DivergenceLimits {
 /// the start of the step). A diverged state is restored to its last finite
 /// value, flagged with s.diverged, and no longer advances. track (optional)
 /// carries the wave-surface solution at the strips from step to step: the
-/// same trajectory to the inversion's tolerance, at a third of the cost.
+/// same trajectory to the inversion's tolerance, one pass over the wave
+/// components per step instead of four (docs/waves.md, Eq. 12b).
 void step(const BoatModel& m, const World& w, const Actuation& a, double dt, BoatState& s,
           StepData& d, SurfaceTrack* track = nullptr);
 
