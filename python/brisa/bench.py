@@ -3,6 +3,7 @@ python_vector16_threads2_steps_per_s): uniform random actions, drawn in
 advance so that only the env is timed.
 
     python3 -m brisa.bench [--task Eboat63-v0] [--num-envs 16] [--threads 2] [--seconds 1]
+                           [--overrides '{"physics_dt_s": 0.02}']
 """
 import argparse
 import json
@@ -13,8 +14,8 @@ import numpy as np
 import brisa
 
 
-def measure(task: str, num_envs: int, threads: int, seconds: float) -> float:
-    env = brisa.make_vec(task, num_envs, num_threads=threads)
+def measure(task: str, num_envs: int, threads: int, seconds: float, overrides: dict | None = None) -> float:
+    env = brisa.make_vec(task, num_envs, num_threads=threads, **(overrides or {}))
     env.reset(seed=0)
     actions = np.random.default_rng(1).uniform(-1, 1, (64,) + env.action_space.shape).astype(np.float32)
     steps, k = 0, 0
@@ -35,9 +36,13 @@ def main() -> None:
     p.add_argument("--num-envs", type=int, default=16)
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--seconds", type=float, default=1.0)
+    p.add_argument("--overrides", type=json.loads, default={}, help="task-file keys to change, a JSON map")
     a = p.parse_args()
-    rate = measure(a.task, a.num_envs, a.threads, a.seconds)
-    print(json.dumps({"task": a.task, "num_envs": a.num_envs, "threads": a.threads, "steps_per_s": rate}))
+    rate = measure(a.task, a.num_envs, a.threads, a.seconds, a.overrides)
+    out = {"task": a.task, "num_envs": a.num_envs, "threads": a.threads, "steps_per_s": rate}
+    if a.overrides:
+        out["overrides"] = a.overrides
+    print(json.dumps(out))
 
 
 if __name__ == "__main__":

@@ -1,5 +1,6 @@
 # `brisa eval`: --json prints one JSON object with the documented keys, the
-# figures do not depend on --threads, the table, and the exit codes.
+# figures do not depend on --threads, --overrides change the task, the table,
+# and the exit codes.
 source "$(dirname "$0")/testlib.bash" "$@"
 
 expect_rc 0 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 6 --seed 5 --json --threads 1
@@ -25,6 +26,28 @@ for k in ("success_rate", "mean_return", "mean_length", "median_length", "succes
 if bad: print("\n".join(bad))
 sys.exit(1 if bad else 0)
 PYEOF
+
+# --overrides: task-file keys; a 5-step limit cuts every episode, a coarser
+# physics step moves the figures; both are echoed
+expect_rc 0 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 6 --seed 5 --json --threads 1 \
+  --overrides '{max_episode_steps: 5, physics_dt_s: 0.02}'
+$PY - "$OUT" "$TMP/t1.json" <<'PYEOF' || fail "eval --overrides: $(head -c 600 "$OUT")"
+import json, sys
+a, base = (json.load(open(p)) for p in sys.argv[1:3])
+bad = []
+if a.get("overrides") != "{max_episode_steps: 5, physics_dt_s: 0.02}": bad.append("overrides echoed")
+if "overrides" in base: bad.append("no overrides key without --overrides")
+if not a.get("mean_length", 99) <= 5 < base["mean_length"]: bad.append("max_episode_steps 5 applied")
+if a.get("success_rate") != 0: bad.append("no waypoint 100 m away within 10 s")
+if bad: print("\n".join(bad))
+sys.exit(1 if bad else 0)
+PYEOF
+expect_rc 0 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 2 --overrides '{physics_dt_s: 0.02}'
+expect_in "$OUT" "task overrides   {physics_dt_s: 0.02}"
+expect_rc 3 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 2 --overrides '{physics_dt_s: -1}'
+expect_in "$ERR" "physics_dt_s"
+expect_rc 3 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 2 --overrides '{no_such_key: 1}'
+expect_in "$ERR" "no_such_key"
 
 expect_rc 0 "$BRISA" eval --env Eboat63-v0 --policy pid --episodes 3
 expect_in "$OUT" "success rate"

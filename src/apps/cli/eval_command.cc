@@ -1,6 +1,7 @@
 // brisa eval --env ID --policy PATH|pid [--episodes N] [--seed S] [--json]
-// [--threads K]: runs a policy for N episodes of a task (episode j reset with
-// seed S + j) and reports success, return, length, propeller usage and
+// [--threads K] [--overrides YAML]: runs a policy for N episodes of a task
+// (episode j reset with seed S + j; the task file's keys changed by the
+// overrides) and reports success, return, length, propeller usage and
 // success by wind sector (src/agents/eval, docs/agents.md, docs/cli.md).
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -24,16 +25,17 @@ namespace brisa::cli {
 namespace {
 
 struct EvalCommandOptions {
-  std::string env, policy, seed_text = "1000000";
+  std::string env, policy, seed_text = "1000000", overrides;
   int episodes = 200;
   int threads = 0;
   bool json = false;
 };
 
-void print_table(const agents::EvalResult& r, double period_s) {
+void print_table(const agents::EvalResult& r, double period_s, const std::string& overrides) {
   std::printf("brisa eval: %s, policy %s, %d episodes from seed %llu (%d thread%s, %.1f s)\n", r.env.c_str(),
               r.policy.c_str(), r.episodes, static_cast<unsigned long long>(r.seed), r.num_threads,
               r.num_threads == 1 ? "" : "s", r.wall_s);
+  if (!overrides.empty()) std::printf("  task overrides   %s\n", overrides.c_str());
   std::printf("  success rate     %.3f\n", r.success_rate);
   std::printf("  mean return      %.3f\n", r.mean_return);
   std::printf("  mean length      %.1f steps (%.0f s)\n", r.mean_length, r.mean_length * period_s);
@@ -52,9 +54,10 @@ void print_table(const agents::EvalResult& r, double period_s) {
   }
 }
 
-void print_json(const agents::EvalResult& r) {
+void print_json(const agents::EvalResult& r, const std::string& overrides) {
   nlohmann::ordered_json j;
   j["env"] = r.env;
+  if (!overrides.empty()) j["overrides"] = overrides;
   j["policy"] = r.policy;
   j["episodes"] = r.episodes;
   j["seed"] = r.seed;
@@ -81,7 +84,7 @@ void print_json(const agents::EvalResult& r) {
 int run_eval(const EvalCommandOptions& o) {
   std::uint64_t seed = 0;
   parse_uint64(o.seed_text, seed);  // validated by the option's check
-  const auto task = rl::load_task_spec(o.env);  // InputError: exit 3
+  const auto task = rl::load_task_spec(o.env, o.overrides);  // InputError: exit 3
   std::unique_ptr<agents::Policy> policy;
   if (o.policy == "pid") {
     try {
@@ -99,9 +102,9 @@ int run_eval(const EvalCommandOptions& o) {
   }
   const agents::EvalResult r = agents::evaluate(task, *policy, agents::EvalOptions{o.episodes, seed, o.threads, 0});
   if (o.json)
-    print_json(r);
+    print_json(r, o.overrides);
   else
-    print_table(r, task->control_period_s);
+    print_table(r, task->control_period_s, o.overrides);
   return kOk;
 }
 
@@ -127,6 +130,8 @@ Action add_eval_command(CLI::App& app) {
   sub->add_option("--threads", o->threads, "Threads (default: one per core); results do not depend on it")
       ->check(CLI::Range(1, 1024))
       ->type_name("K");
+  sub->add_option("--overrides", o->overrides, "Task-file keys to change (YAML/JSON map), e.g. '{physics_dt_s: 0.02}'")
+      ->type_name("YAML");
   return [o] { return run_eval(*o); };
 }
 
