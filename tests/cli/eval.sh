@@ -44,6 +44,28 @@ sys.exit(1 if bad else 0)
 PYEOF
 expect_rc 0 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 2 --overrides '{physics_dt_s: 0.02}'
 expect_in "$OUT" "task overrides   {physics_dt_s: 0.02}"
+
+# --episodes-csv: one row per episode, consistent with the summary
+expect_rc 0 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 6 --seed 5 --json --threads 1 \
+  --episodes-csv "$TMP/episodes.csv"
+$PY - "$TMP/episodes.csv" "$OUT" <<'PYEOF' || fail "eval --episodes-csv: $(head -c 600 "$TMP/episodes.csv")"
+import csv, json, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+summary = json.load(open(sys.argv[2]))
+bad = []
+if [int(r["episode"]) for r in rows] != list(range(6)): bad.append("episodes 0..5 in order")
+if [int(r["seed"]) for r in rows] != [5 + j for j in range(6)]: bad.append("seed = S + j")
+if sum(int(r["success"]) for r in rows) != round(summary["success_rate"] * 6): bad.append("successes")
+if abs(sum(float(r["return"]) for r in rows) / 6 - summary["mean_return"]) > 1e-5: bad.append("mean return")
+if sum(int(r["length"]) for r in rows) / 6 != summary["mean_length"]: bad.append("mean length")
+if not all(2 <= float(r["wind_speed_mps"]) <= 6 for r in rows): bad.append("wind speed U[2, 6]")
+by_sector = {s: sum(r["sector"] == s for r in rows) for s in summary["episodes_by_sector"]}
+if by_sector != summary["episodes_by_sector"]: bad.append("sectors")
+if bad: print("\n".join(bad))
+sys.exit(1 if bad else 0)
+PYEOF
+expect_rc 1 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 2 --episodes-csv "$TMP/no/such/dir/e.csv"
+expect_in "$ERR" "e.csv"
 expect_rc 3 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 2 --overrides '{physics_dt_s: -1}'
 expect_in "$ERR" "physics_dt_s"
 expect_rc 3 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 2 --overrides '{no_such_key: 1}'

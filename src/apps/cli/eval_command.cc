@@ -1,8 +1,9 @@
 // brisa eval --env ID --policy PATH|pid [--episodes N] [--seed S] [--json]
-// [--threads K] [--overrides YAML]: runs a policy for N episodes of a task
-// (episode j reset with seed S + j; the task file's keys changed by the
-// overrides) and reports success, return, length, propeller usage and
-// success by wind sector (src/agents/eval, docs/agents.md, docs/cli.md).
+// [--threads K] [--overrides YAML] [--episodes-csv FILE]: runs a policy for
+// N episodes of a task (episode j reset with seed S + j; the task file's keys
+// changed by the overrides) and reports success, return, length, propeller
+// usage and success by wind sector, and optionally each episode as a CSV row
+// (src/agents/eval, docs/agents.md, docs/cli.md).
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -17,6 +18,8 @@
 #include "agents/pid/pid_policy.h"
 #include "agents/policy_file.h"
 #include "apps/cli/cli_common.h"
+#include "apps/cli/output_dir.h"
+#include "core/units.h"
 #include "rl/registry.h"
 #include "sim/io/number_text.h"
 
@@ -25,7 +28,7 @@ namespace brisa::cli {
 namespace {
 
 struct EvalCommandOptions {
-  std::string env, policy, seed_text = "1000000", overrides;
+  std::string env, policy, seed_text = "1000000", overrides, episodes_csv;
   int episodes = 200;
   int threads = 0;
   bool json = false;
@@ -81,6 +84,23 @@ void print_json(const agents::EvalResult& r, const std::string& overrides) {
   std::printf("%s\n", j.dump().c_str());
 }
 
+// One row per episode, in episode order (angles in degrees, compass).
+std::string episodes_csv(const agents::EvalResult& r) {
+  std::string out =
+      "episode,seed,success,out_of_range,diverged,return,length,propeller_steps,final_distance_m,"
+      "wind_speed_mps,wind_from_deg,heading0_deg,wind_off_waypoint_deg,sector\n";
+  char row[320];
+  for (std::size_t j = 0; j < r.per_episode.size(); ++j) {
+    const agents::EpisodeResult& e = r.per_episode[j];
+    std::snprintf(row, sizeof row, "%zu,%llu,%d,%d,%d,%.6f,%d,%d,%.3f,%.4f,%.2f,%.2f,%.2f,%s\n", j,
+                  static_cast<unsigned long long>(e.seed), e.success, e.out_of_range, e.diverged, e.episode_return,
+                  e.length, e.propeller_steps, e.final_distance_m, e.wind_speed_mps, compass_deg(e.wind_from_rad),
+                  compass_deg(e.heading0_rad), rad2deg(e.wind_off_waypoint_rad), agents::sector_name(e.sector));
+    out += row;
+  }
+  return out;
+}
+
 int run_eval(const EvalCommandOptions& o) {
   std::uint64_t seed = 0;
   parse_uint64(o.seed_text, seed);  // validated by the option's check
@@ -101,6 +121,7 @@ int run_eval(const EvalCommandOptions& o) {
     policy = agents::load_policy_file(o.policy, *task);
   }
   const agents::EvalResult r = agents::evaluate(task, *policy, agents::EvalOptions{o.episodes, seed, o.threads, 0});
+  if (!o.episodes_csv.empty()) write_text_file(o.episodes_csv, episodes_csv(r));  // runtime_error: exit 1
   if (o.json)
     print_json(r, o.overrides);
   else
@@ -132,6 +153,7 @@ Action add_eval_command(CLI::App& app) {
       ->type_name("K");
   sub->add_option("--overrides", o->overrides, "Task-file keys to change (YAML/JSON map), e.g. '{physics_dt_s: 0.02}'")
       ->type_name("YAML");
+  sub->add_option("--episodes-csv", o->episodes_csv, "Also write one CSV row per episode to FILE")->type_name("FILE");
   return [o] { return run_eval(*o); };
 }
 
