@@ -78,6 +78,10 @@ file(GLOB_RECURSE BRISA_CLI_SRC CONFIGURE_DEPENDS src/apps/cli/*.cc)
 add_executable(brisa ${BRISA_CLI_SRC})
 target_link_libraries(brisa PRIVATE brisa_learn brisa_validation nlohmann_json::nlohmann_json CLI11::CLI11)
 
+# The sailing PID's measured figures of docs/agents.md (no libtorch).
+add_executable(brisa_pid_experiments tools/pid_experiments.cc)
+target_link_libraries(brisa_pid_experiments PRIVATE brisa_agents CLI11::CLI11)
+
 # Python module `brisa` (python/brisa/ + the compiled _brisa) in build/python/.
 # Configure with -DPython3_EXECUTABLE=/usr/bin/python3 (the Makefile does).
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
@@ -116,6 +120,8 @@ foreach(t ${BRISA_CLI_TESTS})
   get_filename_component(n ${t} NAME_WE)
   add_test(NAME cli.${n} COMMAND bash ${t} $<TARGET_FILE:brisa> ${CMAKE_SOURCE_DIR})
 endforeach()
+add_test(NAME tools.pid_experiments
+  COMMAND bash ${CMAKE_SOURCE_DIR}/tests/tools/pid_experiments.sh $<TARGET_FILE:brisa_pid_experiments> ${CMAKE_SOURCE_DIR})
 
 if(TARGET _brisa)
   add_test(NAME python.pytest
