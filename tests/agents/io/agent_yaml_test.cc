@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "core/error.h"
 
 namespace brisa::agents {
@@ -23,6 +25,29 @@ TEST(AgentYaml, ShippedPresetsLoad) {
   EXPECT_GT(bc.warm_start.steps, 0);
   EXPECT_FALSE(ppo.warm_start.enabled());  // none unless a preset asks
   for (const char* p : {"ppo_cartpole", "sac_pendulum", "ppo_sailing"}) EXPECT_NO_THROW(load_agent_config(p)) << p;
+}
+
+TEST(AgentYaml, TheDiscountPresetsArePaperSettingsWithAnotherGamma) {
+  const AgentConfig paper = load_agent_config("ppo_paper");
+  for (const auto& [name, gamma] : {std::pair{"ppo_paper_gamma995", 0.995}, std::pair{"ppo_paper_gamma999", 0.999}}) {
+    AgentConfig c = load_agent_config(name);
+    EXPECT_DOUBLE_EQ(c.ppo.gamma, gamma) << name;
+    c.ppo.gamma = paper.ppo.gamma;  // everything else as ppo_paper
+    EXPECT_EQ(c.algo, paper.algo) << name;
+    EXPECT_EQ(c.num_envs, paper.num_envs) << name;
+    EXPECT_EQ(c.normalize_observations, paper.normalize_observations) << name;
+    EXPECT_EQ(c.net.pi, paper.net.pi) << name;
+    EXPECT_EQ(c.net.critic, paper.net.critic) << name;
+    EXPECT_EQ(c.net.activation, paper.net.activation) << name;
+    const PpoConfig &a = c.ppo, &b = paper.ppo;
+    EXPECT_TRUE(a.learning_rate == b.learning_rate && a.linear_schedule == b.linear_schedule &&
+                a.n_steps == b.n_steps && a.batch_size == b.batch_size && a.n_epochs == b.n_epochs &&
+                a.gamma == b.gamma && a.gae_lambda == b.gae_lambda && a.clip_range == b.clip_range &&
+                a.ent_coef == b.ent_coef && a.vf_coef == b.vf_coef && a.max_grad_norm == b.max_grad_norm &&
+                a.normalize_advantage == b.normalize_advantage && a.log_std_init == b.log_std_init)
+        << name;
+    EXPECT_FALSE(c.warm_start.enabled()) << name;
+  }
 }
 
 TEST(AgentYaml, ErrorsNameTheLineKeyAndRule) {
