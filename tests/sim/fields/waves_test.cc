@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <vector>
 
@@ -390,7 +391,13 @@ TEST(WaveSurface, EmpiricalHsFromTimeSeries) {
     }
     const double mean = sum / count;
     const double hs = 4.0 * std::sqrt(sum2 / count - mean * mean);
-    EXPECT_NEAR(hs, 1.0, 0.1) << "q " << q;
+    // Gerstner mean level at a fixed point: -sum_i q_i a_i^2 k_i / 2 (docs/waves.md)
+    double expected_mean = 0.0;
+    for (int i = 0; i < w.n; ++i) expected_mean -= w.q[i] * w.a[i] * w.a[i] * wavenumber(w, i) / 2.0;
+    std::printf("Q %.1f, 32 components: 4 std = %.4f m (H_s 1 m), mean %.4f m (expected %.4f m)\n", q, hs, mean,
+                expected_mean);
+    EXPECT_NEAR(hs, 1.0, 0.01) << "q " << q;  // within 1 % over 2000 s
+    EXPECT_NEAR(mean, expected_mean, 0.003) << "q " << q;
   }
 }
 
