@@ -311,33 +311,42 @@ TEST(WaveSurface, LinearSumWhenSteepnessZero) {
 }
 
 TEST(WaveSurface, ElevationInvertsTheGerstnerMap) {
-  WaveField w = make_wave_field(sea());  // Q = 0.5
-  Rng rng(3);
-  std::vector<GerstnerPoint> ref;
-  std::vector<double> z0;
-  for (int i = 0; i < 200; ++i) {
-    const double n0 = rng.uniform(-50.0, 50.0);
-    const double e0 = rng.uniform(-50.0, 50.0);
-    const GerstnerPoint g = gerstner_point(w, n0, e0, 12.3);
-    ref.push_back(g);
-    // Eq. 7 at the reference point, written out.
-    double z = 0.0;
-    for (int k = 0; k < w.n; ++k) z += w.a[k] * std::cos(w.kn[k] * n0 + w.ke[k] * e0 - w.omega[k] * 12.3 + w.phase[k]);
-    EXPECT_NEAR(g.zeta, z, 1e-13);
+  // Prints the table of docs/waves.md (Q 0.3, 0.5, 0.8); the bounds are for Q = 0.5.
+  for (const double q : {0.3, 0.5, 0.8}) {
+    WaveSpectrumParams p = sea();
+    p.steepness = q;
+    WaveField w = make_wave_field(p);
+    Rng rng(3);
+    std::vector<GerstnerPoint> ref;
+    for (int i = 0; i < 200; ++i) {
+      const double n0 = rng.uniform(-50.0, 50.0);
+      const double e0 = rng.uniform(-50.0, 50.0);
+      const GerstnerPoint g = gerstner_point(w, n0, e0, 12.3);
+      ref.push_back(g);
+      // Eq. 7 at the reference point, written out.
+      double z = 0.0;
+      for (int k = 0; k < w.n; ++k) z += w.a[k] * std::cos(w.kn[k] * n0 + w.ke[k] * e0 - w.omega[k] * 12.3 + w.phase[k]);
+      EXPECT_NEAR(g.zeta, z, 1e-13);
+    }
+    std::vector<double> err;
+    std::printf("inversion error, Q %.1f:", q);
+    for (int iterations = 0; iterations <= 12; ++iterations) {
+      w.inversion_iterations = iterations;
+      double e = 0.0;
+      for (const GerstnerPoint& g : ref) e = std::max(e, std::abs(elevation(w, g.north, g.east, 12.3) - g.zeta));
+      err.push_back(e);
+      std::printf(" N=%d %.1e", iterations, e);
+    }
+    std::printf("\n");
+    for (int i = 1; i <= 8; ++i) EXPECT_LT(err[i], err[i - 1]) << "Q " << q << ", N " << i;
+    if (q != 0.5) continue;
+    // Fixed-point contraction: each iteration gains at least a factor 2 (Q = 0.5 bound),
+    // about 4 in practice, until round-off.
+    for (int i = 1; i <= 8; ++i) EXPECT_LT(err[i], 0.5 * err[i - 1]) << i;
+    EXPECT_LT(err[3], 2e-3);  // default iterations: mm level for H_s = 1 m
+    EXPECT_LT(err[8], 1e-6);
+    EXPECT_LT(err[12], 1e-8);
   }
-  std::vector<double> err;
-  for (int iterations = 0; iterations <= 12; ++iterations) {
-    w.inversion_iterations = iterations;
-    double e = 0.0;
-    for (const GerstnerPoint& g : ref) e = std::max(e, std::abs(elevation(w, g.north, g.east, 12.3) - g.zeta));
-    err.push_back(e);
-  }
-  // Fixed-point contraction: each iteration gains at least a factor 2 (Q = 0.5 bound),
-  // about 4 in practice, until round-off.
-  for (int i = 1; i <= 8; ++i) EXPECT_LT(err[i], 0.5 * err[i - 1]) << i;
-  EXPECT_LT(err[3], 2e-3);  // default iterations: mm level for H_s = 1 m
-  EXPECT_LT(err[8], 1e-6);
-  EXPECT_LT(err[12], 1e-8);
 }
 
 TEST(WaveSurface, JetMatchesFiniteDifferences) {
