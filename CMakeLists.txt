@@ -82,6 +82,10 @@ target_link_libraries(brisa PRIVATE brisa_learn brisa_validation nlohmann_json::
 add_executable(brisa_pid_experiments tools/pid_experiments.cc)
 target_link_libraries(brisa_pid_experiments PRIVATE brisa_agents CLI11::CLI11)
 
+# The physics step's fastest-of-R time on the bench condition (docs/performance.md).
+add_executable(brisa_step_timer tools/step_timer.cc)
+target_link_libraries(brisa_step_timer PRIVATE brisa_sim CLI11::CLI11)
+
 # Python module `brisa` (python/brisa/ + the compiled _brisa) in build/python/.
 # Configure with -DPython3_EXECUTABLE=/usr/bin/python3 (the Makefile does).
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
@@ -122,6 +126,8 @@ foreach(t ${BRISA_CLI_TESTS})
 endforeach()
 add_test(NAME tools.pid_experiments
   COMMAND bash ${CMAKE_SOURCE_DIR}/tests/tools/pid_experiments.sh $<TARGET_FILE:brisa_pid_experiments> ${CMAKE_SOURCE_DIR})
+add_test(NAME tools.step_timer
+  COMMAND bash ${CMAKE_SOURCE_DIR}/tests/tools/step_timer.sh $<TARGET_FILE:brisa_step_timer> ${CMAKE_SOURCE_DIR})
 
 if(TARGET _brisa)
   add_test(NAME python.pytest

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/units.h"
+#include "sim/model/boat_model.h"
 #include "support/eboat.h"
 
 namespace brisa {
@@ -40,6 +42,19 @@ TEST(Hydrostatics, EquilibriumBalancesWeightAndFloatsLevel) {
   EXPECT_LT(r.norm(), 1e-6 * m.mass_kg * m.gravity);
   EXPECT_LT(std::abs(rad2deg(eq[1])), 0.1);
   EXPECT_LT(std::abs(rad2deg(eq[2])), 0.1);
+}
+
+TEST(Hydrostatics, YarasGridOnTheBodyOriginTrimsByTheStern) {
+  // docs/boat.md: Yara centres the strip grid on the base_link origin (x = 0)
+  // instead of under the CG; the boat then floats stern down.
+  BoatParams p = eboat().params;
+  p.hydrostatics.grid_center_m.x() = 0.0;
+  const BoatModel yara = compile_boat_model(p);
+  const Vec3 eq = hydrostatic_equilibrium(yara);
+  std::printf("grid on the body origin: trim %.2f deg (pitch, + = bow up)\n", rad2deg(eq[2]));
+  EXPECT_LT(hydrostatic_residual(yara, eq[0], eq[1], eq[2]).norm(), 1e-6 * yara.mass_kg * yara.gravity);
+  EXPECT_GT(rad2deg(eq[2]), 1.0);  // stern down, bow up
+  EXPECT_LT(rad2deg(eq[2]), 1.6);
 }
 
 TEST(Hydrostatics, HeelProducesARightingMoment) {
