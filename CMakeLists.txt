@@ -79,7 +79,9 @@ add_executable(brisa ${BRISA_CLI_SRC})
 target_link_libraries(brisa PRIVATE brisa_learn brisa_validation nlohmann_json::nlohmann_json CLI11::CLI11)
 
 # The sailing PID's measured figures of docs/agents.md (no libtorch).
-add_executable(brisa_pid_experiments tools/pid_experiments.cc)
+add_executable(brisa_pid_experiments tools/pid_experiments/main.cc tools/pid_experiments/common.cc
+  tools/pid_experiments/vmg.cc tools/pid_experiments/tack.cc tools/pid_experiments/sea_awa.cc
+  tools/pid_experiments/rudder.cc tools/pid_experiments/sheet.cc)
 target_link_libraries(brisa_pid_experiments PRIVATE brisa_agents CLI11::CLI11)
 
 # The physics step's fastest-of-R time on the bench condition (docs/performance.md).

@@ -1,4 +1,4 @@
-# brisa_pid_experiments --quick (tools/pid_experiments.cc, docs/agents.md): the
+# brisa_pid_experiments --quick (tools/pid_experiments/, docs/agents.md): the
 # sweep's best beat angle lies in 45-65 deg at every wind, a tack from 1.55 m/s
 # (6 m/s of wind) makes the new course in under 30 steps without stalling, the
 # sea widens the sensor's AWA and the sheet's filtered AWA is narrower, at
