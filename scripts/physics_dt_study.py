@@ -37,7 +37,7 @@ def episode(task: str, dt: float, seed: int, steps: int) -> np.ndarray:
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--task", default="Eboat63-v0")
+    p.add_argument("--task", default="Eboat63-v0", choices=("Eboat62-v0", "Eboat63-v0"))  # SURGE_SCALE's layout
     p.add_argument("--episodes", type=int, default=20)
     p.add_argument("--steps", type=int, default=60)
     a = p.parse_args()

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
 #include <string>
 
 #include "sim/bench_condition.h"
@@ -44,7 +45,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
-    const brisa::BoatModel m = brisa::load_boat(std::string(BRISA_DATA_DIR) + "/boats/eboat.yaml");
+    const brisa::BoatModel m = brisa::load_boat(brisa::brisa_data_dir() + "/boats/eboat.yaml");
     const double waves = fastest_ns_per_step(m, 8, rounds, steps);
     const double calm = fastest_ns_per_step(m, 0, rounds, steps);
     std::printf("{\"waves8_ns_per_step\": %.1f, \"calm_ns_per_step\": %.1f, \"rounds\": %d, \"steps\": %ld}\n", waves,

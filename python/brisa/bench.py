@@ -7,6 +7,7 @@ advance so that only the env is timed.
 """
 import argparse
 import json
+import sys
 import time
 
 import numpy as np
@@ -30,15 +31,32 @@ def measure(task: str, num_envs: int, threads: int, seconds: float, overrides: d
             return steps / elapsed
 
 
+def overrides_arg(text: str) -> dict:
+    """--overrides: a JSON object of task-file keys."""
+    try:
+        value = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise argparse.ArgumentTypeError(f"not JSON ({e}); e.g. '{{\"physics_dt_s\": 0.02}}'") from None
+    if not isinstance(value, dict):
+        raise argparse.ArgumentTypeError("must be a JSON object of task-file keys, e.g. '{\"physics_dt_s\": 0.02}'")
+    if "num_threads" in value:
+        raise argparse.ArgumentTypeError("num_threads is not a task-file key (use --threads)")
+    return value
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--task", default="Eboat63-v0")
     p.add_argument("--num-envs", type=int, default=16)
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--seconds", type=float, default=1.0)
-    p.add_argument("--overrides", type=json.loads, default={}, help="task-file keys to change, a JSON map")
+    p.add_argument("--overrides", type=overrides_arg, default={}, help="task-file keys to change, a JSON object")
     a = p.parse_args()
-    rate = measure(a.task, a.num_envs, a.threads, a.seconds, a.overrides)
+    try:
+        rate = measure(a.task, a.num_envs, a.threads, a.seconds, a.overrides)
+    except ValueError as e:  # an unknown task, key or value: the input is bad
+        print(f"brisa.bench: error: {e}", file=sys.stderr)
+        sys.exit(3)
     out = {"task": a.task, "num_envs": a.num_envs, "threads": a.threads, "steps_per_s": rate}
     if a.overrides:
         out["overrides"] = a.overrides

@@ -27,8 +27,8 @@ if bad: print("\n".join(bad))
 sys.exit(1 if bad else 0)
 PYEOF
 
-# --overrides: task-file keys; a 5-step limit cuts every episode, a coarser
-# physics step moves the figures; both are echoed
+# --overrides: task-file keys; a 5-step limit cuts every episode, and the
+# overrides are echoed
 expect_rc 0 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 6 --seed 5 --json --threads 1 \
   --overrides '{max_episode_steps: 5, physics_dt_s: 0.02}'
 $PY - "$OUT" "$TMP/t1.json" <<'PYEOF' || fail "eval --overrides: $(head -c 600 "$OUT")"
@@ -44,6 +44,14 @@ sys.exit(1 if bad else 0)
 PYEOF
 expect_rc 0 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 2 --overrides '{physics_dt_s: 0.02}'
 expect_in "$OUT" "task overrides   {physics_dt_s: 0.02}"
+# a coarser physics step alone moves the return (in its last digits: docs/performance.md)
+expect_rc 0 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 6 --seed 5 --json --threads 1 \
+  --overrides '{physics_dt_s: 0.02}'
+$PY - "$OUT" "$TMP/t1.json" <<'PYEOF' || fail "eval --overrides physics_dt_s: $(head -c 600 "$OUT")"
+import json, sys
+a, base = (json.load(open(p)) for p in sys.argv[1:3])
+sys.exit(0 if a["mean_return"] != base["mean_return"] and a["episodes"] == base["episodes"] else 1)
+PYEOF
 
 # --episodes-csv: one row per episode, consistent with the summary
 expect_rc 0 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 6 --seed 5 --json --threads 1 \

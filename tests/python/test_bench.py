@@ -8,7 +8,7 @@ import pytest
 from brisa import bench
 
 
-def test_measure_counts_env_steps_and_passes_the_overrides():
+def test_measure_passes_the_overrides_to_the_env():
     assert bench.measure("Eboat63-v0", 2, 1, 0.05) > 0
     assert bench.measure("Eboat63-v0", 2, 1, 0.05, {"physics_dt_s": 0.02}) > 0
     with pytest.raises(ValueError, match="no_such_key"):
@@ -22,3 +22,15 @@ def test_command_line_prints_one_json_object_with_the_overrides():
     d = json.loads(out)
     assert d["task"] == "Eboat63-v0" and d["num_envs"] == 2 and d["threads"] == 1
     assert d["overrides"] == {"physics_dt_s": 0.02} and d["steps_per_s"] > 0
+
+
+@pytest.mark.parametrize("text, code, message", [
+    ("[1]", 2, "must be a JSON object"),
+    ("{physics_dt_s: 0.02}", 2, "not JSON"),
+    ('{"num_threads": 1}', 2, "use --threads"),
+    ('{"no_such_key": 1}', 3, "no_such_key"),
+])
+def test_bad_overrides_are_clear_errors(text, code, message):
+    r = subprocess.run([sys.executable, "-m", "brisa.bench", "--seconds", "0.05", "--overrides", text],
+                       capture_output=True, text=True)
+    assert r.returncode == code and message in r.stderr and "Traceback" not in r.stderr

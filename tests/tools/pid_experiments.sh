@@ -17,7 +17,7 @@ expect_in "$OUT" "60 deg turns at < half its rate: pass"
 expect_in "$OUT" "nearer |AWA| - 27 than |AWA|/2, which is slower: pass"
 awk '/best TWA/ {t = 1; next} t && NF == 0 {t = 0} t && ($2 < 45 || $2 > 65) {bad = 1} END {exit bad}' "$OUT" ||
   fail "best beat angle outside 45-65: $(grep -A4 'best TWA' "$OUT")"
-awk '$1 == 6 && $2 > 1.5 && $3 > 0 && $3 < 30 && $5 == "no" {ok = 1} END {exit !ok}' "$OUT" ||
+awk '/^2\. / {t = 1} /^3\. / {t = 0} t && $1 == 6 && $2 > 1.5 && $3 > 0 && $3 < 30 && $5 == "no" {ok = 1} END {exit !ok}' "$OUT" ||
   fail "tack at 6 m/s: $(grep -A3 'entry surge' "$OUT")"
 # table 3: in the sea, the filtered AWA's 10-90 % spread (last column) under the sensor's, each heading
 awk '/^3\. / {t = 1} /^4\. / {t = 0} t && $2 == "sea" {w[$1 " " $3] = $NF}

@@ -39,11 +39,11 @@ int main(int argc, char** argv) {
     const bool awa_ok = sea_awa(filter_ok);
     const bool rudder_ok = rudder_turns();
     const bool sheet_ok = sheet_polar(quick);
-    std::printf("\nchecks: best beat angle in 45-65 deg at every wind: %s; tacks from >= 1.25 m/s make the course, "
+    std::printf("\nchecks: best beat angle in 45-65 deg at every wind: %s; tacks from >= %.2f m/s make the course, "
                 "gybes always: %s; the sea widens the AWA (10-90 %%) by > 5 deg: %s; the filter narrows it by > 10 deg: "
                 "%s; at 4 m/s 30 deg of rudder is downwind in <= 30 s, 60 deg turns at < half its rate: %s; "
                 "close-hauled the best sheet is nearer |AWA| - 27 than |AWA|/2, which is slower: %s\n",
-                vmg_ok ? "pass" : "FAIL", change_ok ? "pass" : "FAIL", awa_ok ? "pass" : "FAIL",
+                vmg_ok ? "pass" : "FAIL", PidParams{}.tack_min_surge_mps, change_ok ? "pass" : "FAIL", awa_ok ? "pass" : "FAIL",
                 filter_ok ? "pass" : "FAIL", rudder_ok ? "pass" : "FAIL", sheet_ok ? "pass" : "FAIL");
     return vmg_ok && change_ok && awa_ok && filter_ok && rudder_ok && sheet_ok ? 0 : 1;
   } catch (const std::exception& e) {

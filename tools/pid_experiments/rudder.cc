@@ -27,7 +27,7 @@ BearAway bear_away(double wind_mps, double rudder_deg, int steps) {
   for (int k = 0; k < 30; ++k)
     if (!e.step(hold)) return b;
   b.entry_surge = e.state().nu[0];
-  double twa = 57.0, prev = e.state().eta[5];
+  double twa = -rad2deg(e.state().eta[5]), prev = e.state().eta[5];  // heading -57: TWA 57
   for (int k = 0; k < steps; ++k) {
     if (!e.step(hold, -1.0, -deg2rad(rudder_deg))) break;
     twa -= rad2deg(wrap_pi(e.state().eta[5] - prev));  // bearing away: the heading decreases
@@ -53,7 +53,10 @@ bool rudder_turns() {
   double rate30 = kNaN;
   for (double r : {30.0, 35.0, 45.0, 60.0}) {
     const BearAway b = bear_away(4.0, r, kSteps);
-    if (b.twa_deg.size() < kSteps) return false;
+    if (b.twa_deg.size() < kSteps) {
+      std::printf("   %6.0f  the episode ended before %d s of held rudder\n", r, 2 * kSteps);
+      return false;
+    }
     const auto at = [&](int t_s) { return b.twa_deg[static_cast<std::size_t>(t_s / 2 - 1)]; };
     const double rate = (at(20) - at(10)) / 10.0;
     double surge = 0.0;

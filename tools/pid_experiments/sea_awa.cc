@@ -23,17 +23,13 @@ struct SeaAwa {
 };
 
 SeaAwa held_course_awa(bool waves, int side) {
-  Scenario s = load_scenario(std::string(BRISA_DATA_DIR) + "/scenarios/pid_triangle.yaml");
+  Scenario s = load_scenario(brisa_data_dir() + "/scenarios/pid_triangle.yaml");
   s.waves.enabled = waves;
   s.duration_s = 300.0;
   s.start.heading_rad = wrap_pi(s.wind.from_rad + side * deg2rad(57.0));
   s.waypoints.points = {{kFarM * std::cos(s.start.heading_rad), kFarM * std::sin(s.start.heading_rad)}};
   const BoatModel model = load_boat(s.boat_file);
-  agents::PidLimits lim;
-  lim.max_rudder_rad = deg2rad(model.params.rudder.max_angle_deg);
-  lim.max_sheet_rad = deg2rad(model.params.boom.max_angle_deg);
-  lim.period_s = s.controller.period_s;
-  const SailingPid hold(course_holder(), lim);
+  const SailingPid hold(course_holder(), agents::boat_pid_limits(model.params, s.controller.period_s, false));
   PidMemory memory;
   SeaAwa awa;
   ScenarioRunner runner(s, model, [&](const ControllerInput& in) {
@@ -42,8 +38,7 @@ SeaAwa held_course_awa(bool waves, int side) {
                                    memory, &tr);
     if (in.t_s >= 60.0) {
       awa.sensor.push_back(rad2deg(std::abs(in.awa_rad)));
-      const double t = tr.true_wind_angle_rad, w = tr.true_wind_mps;  // as SailingPid::step trims
-      awa.filtered.push_back(rad2deg(std::abs(std::atan2(w * std::sin(t), w * std::cos(t) + in.surge_mps))));
+      awa.filtered.push_back(rad2deg(std::abs(tr.sheet_awa_rad)));
     }
     return Actuation{c.rudder_rad, c.sheet_rad, c.propeller};
   });

@@ -44,7 +44,7 @@ bool sheet_polar(bool quick) {
       std::size_t b = 0;
       for (std::size_t i = 0; i < sheets.size(); ++i) {
         h.push_back(held_course(e, hold, w, twa, sheets[i]));
-        if (!(h[i].surge <= h[b].surge)) b = i;
+        if (std::isfinite(h[i].surge) && !(h[i].surge <= h[b].surge)) b = i;
       }
       double lo = sheets[b], hi = sheets[b];
       for (std::size_t i = 0; i < sheets.size(); ++i)

@@ -46,7 +46,8 @@ Change change_tack(double wind_mps, bool tack) {
 
 }  // namespace
 
-// Returns false if a tack from >= 1.25 m/s does not make the new course.
+// Returns false if a tack from the shipped PID's tack threshold (PidParams::tack_min_surge_mps,
+// 1.15 m/s) or faster does not make the new course, or a gybe does not.
 bool forced_changes(bool quick) {
   const std::vector<double> winds = quick ? std::vector<double>{4, 6} : std::vector<double>{2, 3, 4, 4.25, 4.5, 4.75, 5, 6};
   std::printf("\n2. Forced change of tack, %s, wind from 0, heading -57, tack side flipped after 60 s;\n"
@@ -58,7 +59,7 @@ bool forced_changes(bool quick) {
     const Change t = change_tack(*w, true), g = change_tack(*w, false);
     std::printf("   %4g  %11.2f  %11d  %8.1f  %13s  %12d  %8.1f\n", *w, t.entry_surge, t.steps, t.upwind_m,
                 t.fell_back ? "yes" : "no", g.steps, g.upwind_m);
-    if (t.entry_surge >= 1.25) ok = ok && t.steps > 0 && !t.fell_back;
+    if (t.entry_surge >= PidParams{}.tack_min_surge_mps) ok = ok && t.steps > 0 && !t.fell_back;
     ok = ok && g.steps > 0;
   }
   return ok;

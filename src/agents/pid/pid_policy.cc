@@ -126,4 +126,13 @@ void PidPolicy::act(const float* obs, int n, float* actions) {
   }
 }
 
+PidLimits boat_pid_limits(const BoatParams& boat, double period_s, bool propeller) {
+  PidLimits lim;
+  lim.max_rudder_rad = deg2rad(boat.rudder.max_angle_deg);
+  lim.max_sheet_rad = deg2rad(boat.boom.max_angle_deg);
+  lim.max_propeller_level = propeller ? boat.propeller.max_level : 0;
+  lim.period_s = period_s;
+  return lim;
+}
+
 }  // namespace brisa::agents

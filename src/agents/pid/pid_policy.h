@@ -16,6 +16,7 @@
 #include "agents/pid/sailing_pid.h"
 #include "agents/policy.h"
 #include "rl/task.h"
+#include "sim/model/params.h"
 
 namespace brisa::agents {
 
@@ -59,5 +60,9 @@ class PidPolicy : public Policy {
   SailingPid pid_;
   std::vector<PidMemory> memory_;
 };
+
+/// The PID's limits on a boat: its rudder and boom limits, its propeller's
+/// levels when `propeller` (else none), and the control period.
+PidLimits boat_pid_limits(const BoatParams& boat, double period_s, bool propeller);
 
 }  // namespace brisa::agents

@@ -186,6 +186,7 @@ PidCommand SailingPid::step(const NavInput& in, PidMemory& m, PidTrace* trace) c
   if (trace) {
     trace->true_wind_mps = tws;
     trace->true_wind_angle_rad = twa;
+    trace->sheet_awa_rad = awa;
     trace->waypoint_off_wind_rad = beta;
     trace->cross_track_m = cross;
     trace->mode = mode;

@@ -117,6 +117,7 @@ struct PidMemory {
 struct PidTrace {
   double true_wind_mps = 0.0;          ///< estimate
   double true_wind_angle_rad = 0.0;    ///< where the true wind comes from, off the bow, + = starboard
+  double sheet_awa_rad = 0.0;          ///< the apparent wind angle the sheet is trimmed to (filtered with a compass)
   double waypoint_off_wind_rad = 0.0;  ///< the waypoint's bearing in the wind frame
   double cross_track_m = 0.0;          ///< the waypoint's offset across the wind (+ = clockwise side)
   PidMode mode = PidMode::direct;

@@ -85,7 +85,7 @@ void print_json(const agents::EvalResult& r, const std::string& overrides) {
 }
 
 // One row per episode, in episode order (angles in degrees, compass).
-std::string episodes_csv(const agents::EvalResult& r) {
+std::string episodes_csv_text(const agents::EvalResult& r) {
   std::string out =
       "episode,seed,success,out_of_range,diverged,return,length,propeller_steps,final_distance_m,"
       "wind_speed_mps,wind_from_deg,heading0_deg,wind_off_waypoint_deg,sector\n";
@@ -105,6 +105,12 @@ int run_eval(const EvalCommandOptions& o) {
   std::uint64_t seed = 0;
   parse_uint64(o.seed_text, seed);  // validated by the option's check
   const auto task = rl::load_task_spec(o.env, o.overrides);  // InputError: exit 3
+  const std::filesystem::path csv_path(o.episodes_csv);
+  if (!o.episodes_csv.empty() && !csv_path.parent_path().empty() &&
+      !std::filesystem::is_directory(csv_path.parent_path())) {  // fail before a long evaluation
+    print_error("--episodes-csv " + o.episodes_csv + ": cannot write: no directory " + csv_path.parent_path().string());
+    return kRuntimeFailure;
+  }
   std::unique_ptr<agents::Policy> policy;
   if (o.policy == "pid") {
     try {
@@ -121,11 +127,21 @@ int run_eval(const EvalCommandOptions& o) {
     policy = agents::load_policy_file(o.policy, *task);
   }
   const agents::EvalResult r = agents::evaluate(task, *policy, agents::EvalOptions{o.episodes, seed, o.threads, 0});
-  if (!o.episodes_csv.empty()) write_text_file(o.episodes_csv, episodes_csv(r));  // runtime_error: exit 1
   if (o.json)
     print_json(r, o.overrides);
   else
     print_table(r, task->control_period_s, o.overrides);
+  if (!o.episodes_csv.empty()) {  // complete or absent: written next to it, then renamed
+    const std::filesystem::path part = csv_path.string() + ".part";
+    try {
+      write_text_file(part, episodes_csv_text(r));
+      std::filesystem::rename(part, csv_path);
+    } catch (...) {
+      std::error_code ec;
+      std::filesystem::remove(part, ec);
+      throw;  // exit 1, naming the file
+    }
+  }
   return kOk;
 }
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "agents/pid/pid_policy.h"
 #include "agents/pid/sailing_pid.h"
 #include "apps/cli/cli_common.h"
 #include "apps/cli/output_dir.h"
@@ -35,11 +36,7 @@ struct SimOptions {
 // memory per leg (it forgets its tack when a waypoint is reached).
 WaypointController waypoint_controller(const Scenario& s, const BoatModel& m) {
   if (s.controller.type != ControllerType::pid) return {};
-  agents::PidLimits lim;
-  lim.max_rudder_rad = deg2rad(m.params.rudder.max_angle_deg);
-  lim.max_sheet_rad = deg2rad(m.params.boom.max_angle_deg);
-  lim.max_propeller_level = s.controller.propeller ? m.params.propeller.max_level : 0;
-  lim.period_s = s.controller.period_s;
+  const agents::PidLimits lim = agents::boat_pid_limits(m.params, s.controller.period_s, s.controller.propeller);
   struct Leg {
     int waypoint = -1;
     agents::PidMemory memory;

@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <sstream>
+#include <string>
+#include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "core/error.h"
 
@@ -27,26 +32,47 @@ TEST(AgentYaml, ShippedPresetsLoad) {
   for (const char* p : {"ppo_cartpole", "sac_pendulum", "ppo_sailing"}) EXPECT_NO_THROW(load_agent_config(p)) << p;
 }
 
+// Every key of a config (through its visit()), as "ppo.gamma" -> "0.99".
+struct Flatten {
+  std::map<std::string, std::string>& out;
+  std::string prefix;
+  template <class T, class... Rule> void operator()(const char* key, T& x, Rule&&...) {
+    const std::string k = prefix + key;
+    if constexpr (std::is_arithmetic_v<T>) {
+      std::ostringstream v;
+      v.precision(17);
+      v << x;
+      out[k] = v.str();
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      out[k] = x;
+    } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+      std::string v;
+      for (double d : x) v += std::to_string(d) + ",";
+      out[k] = v;
+    } else {
+      Flatten sub{out, k + "."};
+      visit(sub, x);
+    }
+  }
+};
+std::map<std::string, std::string> flatten(AgentConfig c) {
+  std::map<std::string, std::string> out;
+  Flatten f{out, ""};
+  visit(f, c);
+  return out;
+}
+
 TEST(AgentYaml, TheDiscountPresetsArePaperSettingsWithAnotherGamma) {
-  const AgentConfig paper = load_agent_config("ppo_paper");
+  const std::map<std::string, std::string> paper = flatten(load_agent_config("ppo_paper"));
+  ASSERT_GT(paper.size(), 20u);  // the visitor reached the nested sections
   for (const auto& [name, gamma] : {std::pair{"ppo_paper_gamma995", 0.995}, std::pair{"ppo_paper_gamma999", 0.999}}) {
-    AgentConfig c = load_agent_config(name);
+    const AgentConfig c = load_agent_config(name);
     EXPECT_DOUBLE_EQ(c.ppo.gamma, gamma) << name;
-    c.ppo.gamma = paper.ppo.gamma;  // everything else as ppo_paper
-    EXPECT_EQ(c.algo, paper.algo) << name;
-    EXPECT_EQ(c.num_envs, paper.num_envs) << name;
-    EXPECT_EQ(c.normalize_observations, paper.normalize_observations) << name;
-    EXPECT_EQ(c.net.pi, paper.net.pi) << name;
-    EXPECT_EQ(c.net.critic, paper.net.critic) << name;
-    EXPECT_EQ(c.net.activation, paper.net.activation) << name;
-    const PpoConfig &a = c.ppo, &b = paper.ppo;
-    EXPECT_TRUE(a.learning_rate == b.learning_rate && a.linear_schedule == b.linear_schedule &&
-                a.n_steps == b.n_steps && a.batch_size == b.batch_size && a.n_epochs == b.n_epochs &&
-                a.gamma == b.gamma && a.gae_lambda == b.gae_lambda && a.clip_range == b.clip_range &&
-                a.ent_coef == b.ent_coef && a.vf_coef == b.vf_coef && a.max_grad_norm == b.max_grad_norm &&
-                a.normalize_advantage == b.normalize_advantage && a.log_std_init == b.log_std_init)
-        << name;
-    EXPECT_FALSE(c.warm_start.enabled()) << name;
+    std::map<std::string, std::string> keys = flatten(c);
+    keys.erase("ppo.gamma");
+    for (const auto& [k, v] : paper)
+      if (k != "ppo.gamma") EXPECT_EQ(keys[k], v) << name << ": " << k;  // every other key as ppo_paper
+    EXPECT_EQ(keys.size(), paper.size() - 1) << name;
   }
 }
 

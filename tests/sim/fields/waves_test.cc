@@ -338,11 +338,10 @@ TEST(WaveSurface, ElevationInvertsTheGerstnerMap) {
       std::printf(" N=%d %.1e", iterations, e);
     }
     std::printf("\n");
-    for (int i = 1; i <= 8; ++i) EXPECT_LT(err[i], err[i - 1]) << "Q " << q << ", N " << i;
+    // Fixed-point contraction: each iteration gains at least a factor 2 (about 3-10
+    // measured, the slowest at Q 0.8), until round-off.
+    for (int i = 1; i <= 8; ++i) EXPECT_LT(err[i], 0.5 * err[i - 1]) << "Q " << q << ", N " << i;
     if (q != 0.5) continue;
-    // Fixed-point contraction: each iteration gains at least a factor 2 (Q = 0.5 bound),
-    // about 4 in practice, until round-off.
-    for (int i = 1; i <= 8; ++i) EXPECT_LT(err[i], 0.5 * err[i - 1]) << i;
     EXPECT_LT(err[3], 2e-3);  // default iterations: mm level for H_s = 1 m
     EXPECT_LT(err[8], 1e-6);
     EXPECT_LT(err[12], 1e-8);
@@ -406,7 +405,7 @@ TEST(WaveSurface, EmpiricalHsFromTimeSeries) {
     std::printf("Q %.1f, 32 components: 4 std = %.4f m (H_s 1 m), mean %.4f m (expected %.4f m)\n", q, hs, mean,
                 expected_mean);
     EXPECT_NEAR(hs, 1.0, 0.01) << "q " << q;  // within 1 % over 2000 s
-    EXPECT_NEAR(mean, expected_mean, 0.003) << "q " << q;
+    EXPECT_NEAR(mean, expected_mean, 0.001) << "q " << q;
   }
 }
 
