@@ -6,7 +6,6 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <stdexcept>
@@ -20,15 +19,8 @@ namespace {
 double fastest_ns_per_step(const brisa::BoatModel& m, int waves, int rounds, long steps) {
   const brisa::BenchCondition c = brisa::make_bench_condition(m, waves);
   double best = 1e300;
-  for (int r = 0; r < rounds; ++r) {
-    brisa::Simulator sim = brisa::bench_simulator(m, c);
-    const auto t0 = std::chrono::steady_clock::now();
-    for (long k = 0; k < steps; ++k) sim.step(c.command);
-    const auto t1 = std::chrono::steady_clock::now();
-    if (sim.state().diverged) throw std::runtime_error("the bench condition diverged");
-    best = std::min(best, std::chrono::duration<double, std::nano>(t1 - t0).count() / static_cast<double>(steps));
-  }
-  return best;
+  for (int r = 0; r < rounds; ++r) best = std::min(best, brisa::time_bench_steps(m, c, steps));
+  return best * 1e9 / static_cast<double>(steps);
 }
 
 }  // namespace

@@ -1,5 +1,8 @@
 #include "sim/bench_condition.h"
 
+#include <chrono>
+#include <stdexcept>
+
 #include "core/units.h"
 
 namespace brisa {
@@ -57,6 +60,15 @@ Simulator bench_simulator(const BoatModel& m, const BenchCondition& c) {
   sim.reset(c.state);
   if (c.weather.active()) sim.set_weather(c.weather);
   return sim;
+}
+
+double time_bench_steps(const BoatModel& m, const BenchCondition& c, long steps) {
+  Simulator sim = bench_simulator(m, c);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long i = 0; i < steps; ++i) sim.step(c.command);
+  const auto t1 = std::chrono::steady_clock::now();
+  if (sim.state().diverged) throw std::runtime_error("bench: the reference condition diverged");
+  return std::chrono::duration<double>(t1 - t0).count();
 }
 
 }  // namespace brisa

@@ -28,4 +28,8 @@ BenchCondition make_bench_weather_condition(const BoatModel& m, int warmup_steps
 /// A simulator at the condition's state (and weather), ready to step.
 Simulator bench_simulator(const BoatModel& m, const BenchCondition& c);
 
+/// Wall-clock seconds of `steps` physics steps from the condition (a fresh
+/// simulator each call). Throws std::runtime_error if the run diverged.
+double time_bench_steps(const BoatModel& m, const BenchCondition& c, long steps);
+
 }  // namespace brisa

@@ -5,7 +5,7 @@
 namespace brisa::pid_experiments {
 
 SailingPid task_pid(const agents::PidTaskLayout& l, const rl::TaskSpec& t, const PidParams& p) {
-  return SailingPid(p, agents::PidLimits{l.max_rudder_rad, l.max_sheet_rad, 0, t.control_period_s, l.max_distance_m});
+  return SailingPid(p, l.limits(t.control_period_s));
 }
 
 PidParams course_holder() {

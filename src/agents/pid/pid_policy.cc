@@ -107,8 +107,7 @@ void PidTaskLayout::write(const PidCommand& c, float* action) const {
 
 PidPolicy::PidPolicy(const rl::TaskSpec& task, const PidParams& params, int num_envs)
     : layout_(PidTaskLayout::of(task)),
-      pid_(params, PidLimits{layout_.max_rudder_rad, layout_.max_sheet_rad, layout_.max_propeller_level,
-                             task.control_period_s, layout_.max_distance_m}),
+      pid_(params, layout_.limits(task.control_period_s)),
       memory_(static_cast<std::size_t>(std::max(num_envs, 1))) {}
 
 void PidPolicy::begin_episode(int env_index) {

@@ -36,6 +36,10 @@ struct PidTaskLayout {
   double max_distance_m = 0.0;  ///< D_max of the task's episodes [m]
 
   static PidTaskLayout of(const rl::TaskSpec& task);
+  /// The PID's limits for this layout at a control period.
+  PidLimits limits(double period_s) const {
+    return {max_rudder_rad, max_sheet_rad, max_propeller_level, period_s, max_distance_m};
+  }
   /// Raw navigation inputs from one scaled observation.
   NavInput unscale(const float* obs) const;
   /// One scaled action from a command.

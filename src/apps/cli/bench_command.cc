@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -87,25 +86,16 @@ struct Figure {
   double ns_per_step = 0.0;
 };
 
-double time_steps(const BoatModel& m, const BenchCondition& c, long n) {
-  Simulator sim = bench_simulator(m, c);
-  const auto t0 = std::chrono::steady_clock::now();
-  for (long i = 0; i < n; ++i) sim.step(c.command);
-  const auto t1 = std::chrono::steady_clock::now();
-  if (sim.state().diverged) throw std::runtime_error("bench: the reference condition diverged");
-  return std::chrono::duration<double>(t1 - t0).count();
-}
-
 Figure measure(const BoatModel& m, const BenchCondition& c, int wave_components, long steps) {
   Figure f{wave_components, c.dt_s, steps, 0.0};
   if (f.steps <= 0) {  // calibrate: double until one repetition takes >= 1/8 of the target
     f.steps = 1000;
-    for (double t = time_steps(m, c, f.steps); t < kTargetRepetitionS / 8; t = time_steps(m, c, f.steps))
+    for (double t = time_bench_steps(m, c, f.steps); t < kTargetRepetitionS / 8; t = time_bench_steps(m, c, f.steps))
       f.steps *= 2;
-    f.steps = std::max(1000L, static_cast<long>(f.steps * kTargetRepetitionS / time_steps(m, c, f.steps)));
+    f.steps = std::max(1000L, static_cast<long>(f.steps * kTargetRepetitionS / time_bench_steps(m, c, f.steps)));
   }
   std::vector<double> ns;
-  for (int r = 0; r < kRepetitions; ++r) ns.push_back(time_steps(m, c, f.steps) * 1e9 / f.steps);
+  for (int r = 0; r < kRepetitions; ++r) ns.push_back(time_bench_steps(m, c, f.steps) * 1e9 / f.steps);
   std::sort(ns.begin(), ns.end());
   f.ns_per_step = ns[ns.size() / 2];
   return f;
