@@ -139,19 +139,20 @@ BENCHMARK(BM_WavesStepCacheBatched)->Args({8, 3});
 // The wave work of one physics step as src/sim/physics/dynamics.cc does it
 // now (sea_at_boat): the 4 hull strips tracked from step to step (Newton,
 // warm start; the points move 0.03 m and the time 0.01 s per call) and the
-// 2 foils' linear orbital velocities.
+// 2 foils' linear orbital velocities and their rates.
 void BM_WavesStepCacheTracked(benchmark::State& state) {
   const WaveField w = bench_field(state);
   Probe p;
   std::array<PointBlock, 1> strips{PointBlock{Double4{p.north[0], p.north[1], p.north[2], p.north[3]},
                                               Double4{p.east[0], p.east[1], p.east[2], p.east[3]}}};
   const std::array<Vec3, 2> foils{Vec3(p.north[5], p.east[5], 0.3), Vec3(p.north[6], p.east[6], 0.6)};
+  const std::array<Vec3, 2> motion{Vec3(3.0, 0.0, 0.0), Vec3(3.0, 0.0, 0.0)};
   std::array<SurfaceJetBlock, 1> jets;
-  std::array<Vec3, 2> velocity;
+  std::array<Vec3, 2> velocity, rate;
   SurfaceTrack track;
   double t = p.t;
   for (auto _ : state) {
-    sea_at_boat(w, t, strips, track, jets, foils, velocity);
+    sea_at_boat(w, t, strips, track, jets, foils, motion, velocity, rate);
     benchmark::DoNotOptimize(jets.data());
     benchmark::DoNotOptimize(velocity.data());
     benchmark::ClobberMemory();

@@ -575,12 +575,54 @@ void orbital_velocities_linear(const WaveField& w, std::span<const Vec3> points,
   linear_velocities(c, points, out);
 }
 
+namespace {
+
+// velocity_at(c, p, {}, true, depth) (the same operations) and its rate along a
+// path at NED velocity v: with e_i = a w e^{-k depth}, u_h = sum e cos th khat,
+// w = -sum e sin th, th_dot = k . v_h - w and depth_dot = v_d (0 at the clamp).
+void velocity_and_rate(const Components& c, const PointPhases& p, double depth, const Vec3& v, Vec3& u,
+                       Vec3& u_dot) {
+  alignas(32) double aw[kMax];
+  const int n4 = c.n4 / kLanes * kLanes;
+  for (int i = 0; i < n4; ++i) aw[i] = c.a[i] * c.omega[i] * fast_exp(-c.kmag[i] * depth);
+  const double depth_rate = depth > 0.0 ? v.z() : 0.0;
+  Lanes un{}, ue{}, wd{}, rn{}, re{}, rd{};
+  for_blocks_at(c, p, OffsetLanes{}, true, [&](int b, const SinCosOf<Lanes>& sc) {
+    const Lanes awb = load(aw + b);
+    const Lanes inv_k = load(c.inv_k + b), kn = load(c.kn + b), ke = load(c.ke + b), k = load(c.kmag + b);
+    const Lanes h = awb * sc.cos * inv_k;
+    un += h * kn;
+    ue += h * ke;
+    wd -= awb * sc.sin;
+    const Lanes th_dot = kn * v.x() + ke * v.y() - load(c.omega + b);
+    const Lanes g = awb * (sc.sin * th_dot + k * sc.cos * depth_rate) * inv_k;  // -d/dt(e cos th) / k
+    rn -= g * kn;
+    re -= g * ke;
+    rd -= awb * (sc.cos * th_dot - k * sc.sin * depth_rate);
+  });
+  u = {lane_sum(un), lane_sum(ue), lane_sum(wd)};
+  u_dot = {lane_sum(rn), lane_sum(re), lane_sum(rd)};
+}
+
+}  // namespace
+
 void sea_at_boat(const WaveField& w, double t, std::span<const PointBlock> strips, SurfaceTrack& track,
-                 std::span<SurfaceJetBlock> jets, std::span<const Vec3> foils, std::span<Vec3> foil_velocities) {
+                 std::span<SurfaceJetBlock> jets, std::span<const Vec3> foils, std::span<const Vec3> foil_motion,
+                 std::span<Vec3> foil_velocities, std::span<Vec3> foil_velocity_rates) {
   Components c;
   prepare<true, false>(&w, t, &c, nullptr, 0.0, 0.0);
   tracked_jets(w, c, strips, track, jets);
-  linear_velocities(c, foils, foil_velocities);
+  const std::size_t count =
+      std::min({foils.size(), foil_motion.size(), foil_velocities.size(), foil_velocity_rates.size()});
+  for (std::size_t k = 0; k < count; ++k) {
+    if (c.n4 == 0) {
+      foil_velocities[k] = foil_velocity_rates[k] = Vec3::Zero();
+      continue;
+    }
+    PointPhases p;
+    point_phases(&c, foils[k].x(), foils[k].y(), &p);
+    velocity_and_rate(c, p, std::max(foils[k].z(), 0.0), foil_motion[k], foil_velocities[k], foil_velocity_rates[k]);
+  }
 }
 
 Vec3 orbital_velocity_at(const WaveField& w, double north, double east, double down_m, double t) {

@@ -146,9 +146,12 @@ void orbital_velocities_linear(const WaveField& w, std::span<const Vec3> points,
 
 /// The sea at one boat for one physics step, from one setup of the
 /// components: surface_jets_tracked at the hull strips and
-/// orbital_velocities_linear at the underwater foils (the same results).
+/// orbital_velocities_linear at the underwater foils (the same results), with
+/// the velocity's rate of change along each foil's path at its NED velocity
+/// foil_motion: du/dt = du/dtheta (k . p_dot - w) + du/d(depth) depth_dot.
 void sea_at_boat(const WaveField& w, double t, std::span<const PointBlock> strips, SurfaceTrack& track,
-                 std::span<SurfaceJetBlock> jets, std::span<const Vec3> foils, std::span<Vec3> foil_velocities);
+                 std::span<SurfaceJetBlock> jets, std::span<const Vec3> foils, std::span<const Vec3> foil_motion,
+                 std::span<Vec3> foil_velocities, std::span<Vec3> foil_velocity_rates);
 
 /// orbital_velocity at the NED point (north, east, down): the depth below the
 /// local surface is down + zeta(north, east) (clamped >= 0). One inversion

@@ -62,8 +62,9 @@ void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, 
   c.windage_shear = w.wind.shear_factor(std::max(point_height(s, R, m.windage_point), WindField::kMinHeight));
   const SinCos r = fast_sincos(s.rudder_rad);  // + = trailing edge to starboard
   c.foil_k = Double4{m.sail.half_rho_area, m.rudder.half_rho_area, m.keel.half_rho_area, 0.0};
-  c.chord_x = Double4{0.0, -r.cos, -1.0, 1.0};
-  c.chord_y = Double4{0.0, r.sin, 0.0, 0.0};
+  c.chord_x = Double4{0.0, 0.0, -1.0, 1.0};
+  c.chord_y = Double4{0.0, 0.0, 0.0, 0.0};
+  set_rudder_chord(c, r.cos, r.sin);
   c.cp_x = Double4{0.0, m.rudder_cp.x(), m.keel_cp.x(), 0.0};
   c.cp_y = Double4{0.0, m.rudder_cp.y(), m.keel_cp.y(), 0.0};
   c.cp_z = Double4{sail_ce(m, 1.0, 0.0).z(), m.rudder_cp.z(), m.keel_cp.z(), 0.0};  // the boom swings level
@@ -101,10 +102,13 @@ void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, 
     const auto blocks = static_cast<std::size_t>(c.strip_blocks);
     // linear (Airy) kinematics at the foils: orbital velocity decays with depth below still water
     const Vec3 foils[2] = {point_position_n(s, R, m.rudder_cp), point_position_n(s, R, m.keel_cp)};
-    Vec3 orbital[2];
+    const Vec3 omega = s.nu.tail<3>();
+    const Vec3 foil_motion[2] = {R * (s.nu.head<3>() + omega.cross(m.rudder_cp)),
+                                 R * (s.nu.head<3>() + omega.cross(m.keel_cp))};
+    Vec3 orbital[2], orbital_rate[2];
     SurfaceTrack cold;
     sea_at_boat(w.waves, s.time_s, std::span<const PointBlock>(p0.data(), blocks), track ? *track : cold,
-                std::span<SurfaceJetBlock>(jet.data(), blocks), foils, orbital);
+                std::span<SurfaceJetBlock>(jet.data(), blocks), foils, foil_motion, orbital, orbital_rate);
     for (std::size_t i = 0; i < blocks; ++i) {
       StepCache::StripBlock& b = c.strips[i];
       b.zeta = jet[i].zeta;
@@ -114,6 +118,11 @@ void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, 
     }
     water_rudder += orbital[0];
     water_keel += orbital[1];
+    c.fluid_rate_n = Double4{0.0, orbital_rate[0].x(), orbital_rate[1].x(), 0.0};
+    c.fluid_rate_e = Double4{0.0, orbital_rate[0].y(), orbital_rate[1].y(), 0.0};
+    c.fluid_rate_d = Double4{0.0, orbital_rate[0].z(), orbital_rate[1].z(), 0.0};
+  } else {
+    c.fluid_rate_n = c.fluid_rate_e = c.fluid_rate_d = Double4{};
   }
   const Vec3& wind = w.wind.velocity_ref_n;
   const Vec3& current = w.current.velocity_n;
@@ -153,10 +162,15 @@ inline __attribute__((always_inline)) void evaluate_forces(const BoatModel& m, c
   out.eta_dot.head<3>() = R * v;
   out.eta_dot.tail<3>() = euler_rates(an.cphi, an.sphi, an.cth, an.sth, omega);
 
-  // fluid velocities in body axes, lanes as StepCache::fluid_*: R^T u
-  const Double4 fluid_x = R(0, 0) * c.fluid_n + R(1, 0) * c.fluid_e + R(2, 0) * c.fluid_d;
-  const Double4 fluid_y = R(0, 1) * c.fluid_n + R(1, 1) * c.fluid_e + R(2, 1) * c.fluid_d;
-  const Double4 fluid_z = R(0, 2) * c.fluid_n + R(1, 2) * c.fluid_e + R(2, 2) * c.fluid_d;
+  // fluid velocities (orbital motion to first order in time) in body axes,
+  // lanes as StepCache::fluid_*: R^T u
+  const double dt = s.time_s - c.t0;
+  const Double4 fluid_n = c.fluid_n + c.fluid_rate_n * dt;
+  const Double4 fluid_e = c.fluid_e + c.fluid_rate_e * dt;
+  const Double4 fluid_d = c.fluid_d + c.fluid_rate_d * dt;
+  const Double4 fluid_x = R(0, 0) * fluid_n + R(1, 0) * fluid_e + R(2, 0) * fluid_d;
+  const Double4 fluid_y = R(0, 1) * fluid_n + R(1, 1) * fluid_e + R(2, 1) * fluid_d;
+  const Double4 fluid_z = R(0, 2) * fluid_n + R(1, 2) * fluid_e + R(2, 2) * fluid_d;
 
   // relative velocity nu_r = nu - nu_c (irrotational current, Fossen 2021, Ch. 10)
   const Vec3 v_c(fluid_x[kCurrent], fluid_y[kCurrent], fluid_z[kCurrent]);
@@ -167,7 +181,6 @@ inline __attribute__((always_inline)) void evaluate_forces(const BoatModel& m, c
 
   // strip buoyancy over the surface (paper Fig. 9): sum_i F_i up at r_i,
   // i.e. force -(sum F_i) down_b and moment -(sum F_i r_i) x down_b
-  const double dt = s.time_s - c.t0;
   Double4 f_sum{}, frx{}, fry{}, frz{}, zeta_sum{};
   for (int b = 0; b < c.strip_blocks; ++b) {
     const StepCache::StripBlock& k = c.strips[static_cast<std::size_t>(b)];

@@ -18,7 +18,8 @@ namespace brisa {
 /// one step, evaluated at the step start and expanded to first order inside
 /// it: the water surface at the strips (zeta(p, t) ~ zeta0 + grad zeta
 /// (p - p0) + zeta_t (t - t0)), the water velocity at the underwater foils
-/// (current + orbital velocity, held), and the wind-shear factor at the
+/// (current + orbital velocity u0 + du/dt (t - t0), the rate along the foil's
+/// path at its step-start velocity), and the wind-shear factor at the
 /// sail's centre of effort (f(h) ~ f(h0) (1 + alpha (h - h0) / h0)). At the
 /// state it was prepared for, every expansion is exact. Strips and foils are
 /// laid out in lanes of four (Double4) for the force evaluation.
@@ -39,6 +40,7 @@ struct StepCache {
   /// Fluid velocity (NED) per foil lane: wind at the reference height (sail),
   /// current + orbital velocity at the rudder and at the keel, current.
   Double4 fluid_n{}, fluid_e{}, fluid_d{};
+  Double4 fluid_rate_n{}, fluid_rate_e{}, fluid_rate_d{};  ///< d/dt of the above (orbital only) [m/s^2]
   bool current = false;  ///< a current (else nu_r = nu and nu_c_dot = 0)
   /// Foil lanes (sail, rudder, keel, idle): 0.5 rho A (0: idle), chord, centre
   /// of pressure; the sail's chord and x, y follow the boom (set per stage).
@@ -48,6 +50,13 @@ struct StepCache {
   double inv_strip_radius = 0.0, inv_boom_inertia = 0.0;
   double windage_shear = 1.0;      ///< wind profile factor at the centre of windage
 };
+
+/// Points the rudder's chord (foil lane 1) at the rudder angle whose cosine
+/// and sine are given (+ = trailing edge to starboard).
+inline void set_rudder_chord(StepCache& c, double cos_rudder, double sin_rudder) {
+  c.chord_x[1] = -cos_rudder;
+  c.chord_y[1] = sin_rudder;
+}
 
 /// Fills the cache for state s. The surface at the strips is solved from the
 /// track's warm start and written back to it (surface_jets_tracked); without

@@ -15,31 +15,32 @@ struct Deriv {
   double boom_rate, boom_accel;
 };
 
-// The sheet is a one-sided stop: pressed against it, the boom does not move.
-void pin_boom(const BoatState& s, Deriv& k) {
+// The sheet is a one-sided stop that moves with the winch (limit rate lr,
+// + = easing): pressed against it, the boom moves with it.
+void pin_boom(const BoatState& s, double lr, Deriv& k) {
   const double lim = s.sheet_limit_rad;
-  const bool out_stbd = s.boom_rad >= lim && k.boom_rate >= 0.0 && k.boom_accel > 0.0;
-  const bool out_port = s.boom_rad <= -lim && k.boom_rate <= 0.0 && k.boom_accel < 0.0;
+  const bool out_stbd = s.boom_rad >= lim && k.boom_rate >= lr && k.boom_accel > 0.0;
+  const bool out_port = s.boom_rad <= -lim && k.boom_rate <= -lr && k.boom_accel < 0.0;
   if (out_stbd || out_port) {
-    k.boom_rate = 0.0;
+    k.boom_rate = out_stbd ? lr : -lr;
     k.boom_accel = 0.0;
   }
 }
 
-Deriv evaluate(const BoatModel& m, const World& w, const BoatState& s, const StepCache& c,
+Deriv evaluate(const BoatModel& m, const World& w, const BoatState& s, double lr, const StepCache& c,
                StepData& d) {
   forward(m, w, s, c, d);
   Deriv k{d.eta_dot, d.nu_dot, s.boom_rate_radps, d.boom_accel};
-  pin_boom(s, k);
+  pin_boom(s, lr, k);
   return k;
 }
 
 // Inner stages: the derivative only.
-Deriv evaluate(const BoatModel& m, const World& w, const BoatState& s, const StepCache& c) {
+Deriv evaluate(const BoatModel& m, const World& w, const BoatState& s, double lr, const StepCache& c) {
   StateDerivative sd;
   derivative(m, w, s, c, sd);
   Deriv k{sd.eta_dot, sd.nu_dot, s.boom_rate_radps, sd.boom_accel};
-  pin_boom(s, k);
+  pin_boom(s, lr, k);
   return k;
 }
 
@@ -69,22 +70,36 @@ void step(const BoatModel& m, const World& w, const Actuation& a, double dt, Boa
     return;
   }
   const BoatState start = s;
-  apply_actuators(m, a, dt, s);
+  // servo and winch at each stage's time (they move linearly until they arrive)
+  const ActuatorMotion rudder = rudder_motion(m, s.rudder_rad, a.rudder_rad);
+  const ActuatorMotion sheet = sheet_motion(m, s.sheet_limit_rad, a.sheet_rad);
+  s.propeller_level = propeller_level(m, a.propeller);
+  hold_boom_in_sheet(s, sheet.rate_at(0.0));
 
   StepCache c;
   prepare_step_cache(m, w, s, c, track);
+  const double r_half = rudder.at(0.5 * dt), r_end = rudder.at(dt);
+  SinCosOf<Double4> rudder_sc{};
+  if (rudder.moving()) rudder_sc = fast_sincos(Double4{r_half, r_end, 0.0, 0.0});
 
-  // classic RK4 (actuator positions held over the step)
+  // classic RK4
   BoatState x = s;
-  const Deriv k1 = evaluate(m, w, s, c, d);
-  advance(s, k1, 0.5 * dt, x);
+  const Deriv k1 = evaluate(m, w, s, sheet.rate_at(0.0), c, d);
   x.time_s = s.time_s + 0.5 * dt;
-  const Deriv k2 = evaluate(m, w, x, c);
+  x.rudder_rad = r_half;
+  x.sheet_limit_rad = sheet.at(0.5 * dt);
+  if (rudder.moving()) set_rudder_chord(c, rudder_sc.cos[0], rudder_sc.sin[0]);
+  const double lr_half = sheet.rate_at(0.5 * dt);
+  advance(s, k1, 0.5 * dt, x);
+  const Deriv k2 = evaluate(m, w, x, lr_half, c);
   advance(s, k2, 0.5 * dt, x);
-  const Deriv k3 = evaluate(m, w, x, c);
-  advance(s, k3, dt, x);
+  const Deriv k3 = evaluate(m, w, x, lr_half, c);
   x.time_s = s.time_s + dt;
-  const Deriv k4 = evaluate(m, w, x, c);
+  x.rudder_rad = r_end;
+  x.sheet_limit_rad = sheet.at(dt);
+  if (rudder.moving()) set_rudder_chord(c, rudder_sc.cos[1], rudder_sc.sin[1]);
+  advance(s, k3, dt, x);
+  const Deriv k4 = evaluate(m, w, x, sheet.rate_at(dt), c);
 
   const double h6 = dt / 6.0;
   s.eta += h6 * (k1.eta_dot + 2.0 * k2.eta_dot + 2.0 * k3.eta_dot + k4.eta_dot);
@@ -93,8 +108,10 @@ void step(const BoatModel& m, const World& w, const Actuation& a, double dt, Boa
   s.boom_rate_radps += h6 * (k1.boom_accel + 2.0 * k2.boom_accel + 2.0 * k3.boom_accel + k4.boom_accel);
   s.time_s = start.time_s + dt;
   s.eta[5] = wrap_pi(s.eta[5]);
+  s.rudder_rad = r_end;
+  s.sheet_limit_rad = x.sheet_limit_rad;
 
-  hold_boom_in_sheet(s);  // inelastic stop at the sheet limit
+  hold_boom_in_sheet(s, sheet.rate_at(dt));  // inelastic stop at the sheet limit
 
   if (!state_ok(s)) {
     const Rng rng = s.rng;

@@ -40,17 +40,49 @@ TEST(Actuators, PropellerLevelsAndThrustTable) {
   EXPECT_EQ(m.thrust(0), 0.0);
 }
 
+TEST(Actuators, MotionIsLinearUntilItArrives) {
+  const BoatModel& m = eboat();
+  const ActuatorMotion r = rudder_motion(m, 0.0, deg2rad(90.0));  // clipped to 60 deg
+  EXPECT_TRUE(r.moving());
+  EXPECT_DOUBLE_EQ(r.target, m.rudder_max_rad);
+  EXPECT_DOUBLE_EQ(r.at(0.5), 0.5 * m.rudder_rate_radps);
+  EXPECT_DOUBLE_EQ(r.rate_at(0.5), m.rudder_rate_radps);
+  EXPECT_DOUBLE_EQ(r.at(10.0), m.rudder_max_rad);  // arrived: still
+  EXPECT_EQ(r.rate_at(10.0), 0.0);
+  const ActuatorMotion s = sheet_motion(m, deg2rad(40.0), deg2rad(30.0));  // sheeting in
+  EXPECT_DOUBLE_EQ(s.rate_at(0.01), -m.sheet_rate_radps);
+  EXPECT_DOUBLE_EQ(s.at(0.01), sheet_winch(m, deg2rad(40.0), deg2rad(30.0), 0.01));
+  EXPECT_FALSE(sheet_motion(m, 0.3, 0.3).moving());
+}
+
+TEST(Actuators, SheetStopHoldsTheBoomAndItsOutwardRate) {
+  BoatState s;
+  s.sheet_limit_rad = deg2rad(30.0);
+  s.boom_rad = deg2rad(31.0);
+  s.boom_rate_radps = 0.9;
+  hold_boom_in_sheet(s, 0.5);  // easing at 0.5 rad/s: the boom may go out as fast as the limit
+  EXPECT_EQ(s.boom_rad, deg2rad(30.0));
+  EXPECT_EQ(s.boom_rate_radps, 0.5);
+  s.boom_rad = -deg2rad(32.0);
+  s.boom_rate_radps = -0.9;
+  hold_boom_in_sheet(s);  // still limit
+  EXPECT_EQ(s.boom_rad, -deg2rad(30.0));
+  EXPECT_EQ(s.boom_rate_radps, 0.0);
+}
+
 TEST(Actuators, ShorterSheetPullsTheBoomIn) {
   const BoatModel& m = eboat();
-  BoatState s;
+  BoatState s = initial_state(m, {}, 0);
   s.sheet_limit_rad = deg2rad(30.0);
   s.boom_rad = deg2rad(30.0);
   s.boom_rate_radps = 0.2;
   Actuation a;
   a.sheet_rad = 0.0;
-  apply_actuators(m, a, 0.01, s);
-  EXPECT_LT(s.boom_rad, deg2rad(30.0));
-  EXPECT_LE(s.boom_rate_radps, 0.0);
+  StepData d;
+  step(m, World{}, a, 0.01, s, d);
+  EXPECT_DOUBLE_EQ(s.sheet_limit_rad, deg2rad(30.0) - 0.01 * m.sheet_rate_radps);
+  EXPECT_LE(s.boom_rad, s.sheet_limit_rad);
+  EXPECT_LE(s.boom_rate_radps, -m.sheet_rate_radps);  // pulled in at least as fast as the sheet
 }
 
 }  // namespace

@@ -174,11 +174,12 @@ TEST(WaveTracked, SeaAtBoatIsTheTwoCallsInOne) {
   const WaveField w = make_wave_field(sea());
   SurfaceTrack a, b;
   const std::array<Vec3, 2> foils{Vec3(0.5, 1.0, 0.3), Vec3(1.2, 1.1, 0.6)};
+  const std::array<Vec3, 2> motion{Vec3(2.0, 0.5, 0.1), Vec3(2.0, 0.4, -0.1)};
   for (int k = 0; k < 20; ++k) {
     const std::array<PointBlock, 1> x{strips_at(0.03 * k, 0.01 * k)};
     std::array<SurfaceJetBlock, 1> ja, jb;
-    std::array<Vec3, 2> va, vb;
-    sea_at_boat(w, 0.01 * k, x, a, ja, foils, va);
+    std::array<Vec3, 2> va, vb, rate;
+    sea_at_boat(w, 0.01 * k, x, a, ja, foils, motion, va, rate);
     surface_jets_tracked(w, x, 0.01 * k, b, jb);
     orbital_velocities_linear(w, foils, 0.01 * k, vb);
     for (int l = 0; l < 4; ++l) {
@@ -187,6 +188,32 @@ TEST(WaveTracked, SeaAtBoatIsTheTwoCallsInOne) {
     }
     for (int f = 0; f < 2; ++f) ASSERT_EQ(va[f], vb[f]);
   }
+}
+
+// The foils' orbital velocity rate is the derivative along the moving foil's
+// path: central differences of orbital_velocities_linear at p(t +- h), t +- h.
+TEST(WaveTracked, FoilVelocityRateIsTheDerivativeAlongThePath) {
+  const WaveField w = make_wave_field(sea());
+  const std::array<Vec3, 2> foils{Vec3(0.5, 1.0, 0.3), Vec3(1.2, 1.1, 0.6)};
+  const std::array<Vec3, 2> motion{Vec3(2.0, 0.5, 0.1), Vec3(-1.0, 1.5, -0.2)};
+  const std::array<PointBlock, 1> x{strips_at(0.0, 0.0)};
+  double largest = 0.0;
+  for (int k = 0; k < 20; ++k) {
+    const double t = 0.37 * k, h = 1e-4;
+    SurfaceTrack track;
+    std::array<SurfaceJetBlock, 1> jets;
+    std::array<Vec3, 2> u, rate, ahead, behind;
+    sea_at_boat(w, t, x, track, jets, foils, motion, u, rate);
+    for (int f = 0; f < 2; ++f) {
+      const std::array<Vec3, 1> pa{foils[f] + h * motion[f]}, pb{foils[f] - h * motion[f]};
+      orbital_velocities_linear(w, pa, t + h, std::span<Vec3>(&ahead[f], 1));
+      orbital_velocities_linear(w, pb, t - h, std::span<Vec3>(&behind[f], 1));
+      const Vec3 central = (ahead[f] - behind[f]) / (2.0 * h);
+      EXPECT_LT((rate[f] - central).norm(), 1e-6 + 1e-6 * central.norm()) << "k " << k << " foil " << f;
+      largest = std::max(largest, central.norm());
+    }
+  }
+  EXPECT_GT(largest, 0.1);  // the sea moves the water: the check compares nonzero rates [m/s^2]
 }
 
 }  // namespace
