@@ -12,6 +12,9 @@ namespace brisa {
 
 struct WindField {
   Vec3 velocity_ref_n = Vec3::Zero();  ///< at reference height [m/s], horizontal
+  /// Rate of change of velocity_ref_n over the coming physics step [m/s^2]:
+  /// set by a Weather whose wind moves (linear between its ticks), else 0.
+  Vec3 rate_n = Vec3::Zero();
   double reference_height_m = 10.0;
   double shear_exponent = 0.11;
   static constexpr double kMinHeight = 0.1;  ///< below this the profile is held constant [m]
@@ -21,7 +24,10 @@ struct WindField {
     return Vec3(-speed_mps * std::cos(from_rad), -speed_mps * std::sin(from_rad), 0.0);
   }
   /// Set from meteorological speed / from-direction (compass) [m/s, rad].
-  void set_from(double speed_mps, double from_rad) { velocity_ref_n = velocity_from(speed_mps, from_rad); }
+  void set_from(double speed_mps, double from_rad) {
+    velocity_ref_n = velocity_from(speed_mps, from_rad);
+    rate_n.setZero();
+  }
   double speed_ref() const { return velocity_ref_n.norm(); }
 
   /// Profile factor (h / h_ref)^alpha at a height above the surface [m].

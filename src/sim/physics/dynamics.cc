@@ -124,6 +124,10 @@ void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, 
   } else {
     c.fluid_rate_n = c.fluid_rate_e = c.fluid_rate_d = Double4{};
   }
+  // the wind moving with the weather (linear between its ticks)
+  c.fluid_rate_n[0] = w.wind.rate_n.x();
+  c.fluid_rate_e[0] = w.wind.rate_n.y();
+  c.fluid_rate_d[0] = w.wind.rate_n.z();
   const Vec3& wind = w.wind.velocity_ref_n;
   const Vec3& current = w.current.velocity_n;
   c.fluid_n = Double4{wind.x(), water_rudder.x(), water_keel.x(), current.x()};

@@ -19,7 +19,8 @@ namespace brisa {
 /// it: the water surface at the strips (zeta(p, t) ~ zeta0 + grad zeta
 /// (p - p0) + zeta_t (t - t0)), the water velocity at the underwater foils
 /// (current + orbital velocity u0 + du/dt (t - t0), the rate along the foil's
-/// path at its step-start velocity), and the wind-shear factor at the
+/// path at its step-start velocity), the wind (V_ref + dV_ref/dt (t - t0),
+/// the rate from the weather), and the wind-shear factor at the
 /// sail's centre of effort (f(h) ~ f(h0) (1 + alpha (h - h0) / h0)). At the
 /// state it was prepared for, every expansion is exact. Strips and foils are
 /// laid out in lanes of four (Double4) for the force evaluation.
@@ -40,7 +41,7 @@ struct StepCache {
   /// Fluid velocity (NED) per foil lane: wind at the reference height (sail),
   /// current + orbital velocity at the rudder and at the keel, current.
   Double4 fluid_n{}, fluid_e{}, fluid_d{};
-  Double4 fluid_rate_n{}, fluid_rate_e{}, fluid_rate_d{};  ///< d/dt of the above (orbital only) [m/s^2]
+  Double4 fluid_rate_n{}, fluid_rate_e{}, fluid_rate_d{};  ///< d/dt of the above (wind, orbital) [m/s^2]
   bool current = false;  ///< a current (else nu_r = nu and nu_c_dot = 0)
   /// Foil lanes (sail, rudder, keel, idle): 0.5 rho A (0: idle), chord, centre
   /// of pressure; the sail's chord and x, y follow the boom (set per stage).

@@ -131,7 +131,7 @@ void Weather::start(double t_s, const Vec2& boat_ne, World& w) {
   refill(t_s, boat_ne);
   update_sea(0.0, boat_ne, t_s, w, true);
   update_current(t_s, w);
-  w.wind.velocity_ref_n = wind_[0];
+  write_wind(0.0, w);
 }
 
 // Both samples anew from time t (start, runtime changes).
@@ -222,7 +222,7 @@ void Weather::set_wind(double speed_mps, double from_rad, double t_s, const Vec2
   ws.speed_mps = speed_mps;
   ws.from_rad = from_rad;
   refill(t_s, boat_ne);
-  w.wind.velocity_ref_n = wind_[0];
+  write_wind(0.0, w);
 }
 
 void Weather::set_current(double speed_mps, double to_rad, double t_s, World& w) {
@@ -240,7 +240,7 @@ void Weather::set_gusts(const GustParams& g, double t_s, const Vec2& boat_ne, Wo
   spec_.wind.gusts = g;
   build_fields();
   refill(t_s, boat_ne);
-  w.wind.velocity_ref_n = wind_[0];
+  write_wind(0.0, w);
 }
 
 }  // namespace brisa

@@ -80,6 +80,7 @@ struct WeatherNow {
 class Weather {
  public:
   static constexpr double kTickS = 0.1;  ///< wind sample period [s]
+  static constexpr double kTickSlackS = 1e-9;  ///< a step starting this close before a tick takes it [s]
 
   Weather() = default;  ///< constant calm, inactive
   /// Throws std::invalid_argument on invalid parameters.
@@ -93,9 +94,9 @@ class Weather {
   /// Updates the world before the physics step at time t (cheap between ticks).
   void advance(double t_s, const Vec2& boat_ne, World& w) {
     if (!active_) return;  // the world holds what start() / set_*() wrote
-    if (t_s >= tick_t_[1] || t_s < tick_t_[0]) tick(t_s, boat_ne, w);
-    const double s = (t_s - tick_t_[0]) * (1.0 / kTickS);
-    w.wind.velocity_ref_n = wind_[0] + s * (wind_[1] - wind_[0]);
+    // a tick at the step that starts at its time, whatever the rounding of the sum of steps
+    if (t_s >= tick_t_[1] - kTickSlackS || t_s < tick_t_[0] - kTickSlackS) tick(t_s, boat_ne, w);
+    write_wind((t_s - tick_t_[0]) * (1.0 / kTickS), w);
   }
 
   /// Runtime changes: mean wind (constant and gusty models) and current.
@@ -116,6 +117,12 @@ class Weather {
   };
   Sample sample(double t_s, const Vec2& boat_ne) const;
   void tick(double t_s, const Vec2& boat_ne, World& w);
+  /// The wind a fraction s of the way from the last tick to the next, and its
+  /// rate (linear in between: the physics step expands it over the step).
+  void write_wind(double s, World& w) const {
+    w.wind.velocity_ref_n = wind_[0] + s * (wind_[1] - wind_[0]);
+    w.wind.rate_n = (wind_[1] - wind_[0]) * (1.0 / kTickS);
+  }
   void set_now(const Sample& a);
   void refill(double t_s, const Vec2& boat_ne);
   void update_sea(double dt_s, const Vec2& boat_ne, double t_s, World& w, bool force);

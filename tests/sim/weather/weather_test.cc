@@ -107,6 +107,24 @@ TEST(Weather, WindIsContinuousBetweenTicks) {
   EXPECT_LT(max_jump, 0.05);  // m/s per 0.01 s step; linear between 0.1 s samples
 }
 
+// The rate the physics step expands the wind with is the slope of the wind
+// between ticks: wind(t + h) = wind(t) + rate h inside a tick interval.
+TEST(Weather, WindRateIsTheSlopeBetweenTicks) {
+  Weather w(gusty(6.0, 0.0), 1);
+  World world;
+  w.start(0.0, Vec2::Zero(), world);
+  double largest = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    const double t = 0.1 * k + 0.02;  // inside the tick interval [0.1 k, 0.1 (k + 1))
+    w.advance(t, Vec2::Zero(), world);
+    const Vec3 v = world.wind.velocity_ref_n, rate = world.wind.rate_n;
+    w.advance(t + 0.05, Vec2::Zero(), world);
+    EXPECT_LT((world.wind.velocity_ref_n - (v + 0.05 * rate)).norm(), 1e-12) << "t " << t;
+    largest = std::max(largest, rate.norm());
+  }
+  EXPECT_GT(largest, 0.1);  // the gusts move the wind [m/s^2]
+}
+
 TEST(Weather, ConstantWindIsInactiveAndSetsTheWorld) {
   WeatherSpec s;
   s.wind.speed_mps = 4.0;
@@ -120,6 +138,7 @@ TEST(Weather, ConstantWindIsInactiveAndSetsTheWorld) {
   WindField expect;
   expect.set_from(4.0, deg2rad(270.0));
   EXPECT_EQ(world.wind.velocity_ref_n, expect.velocity_ref_n);  // the same bits as a constant world
+  EXPECT_EQ(world.wind.rate_n, Vec3::Zero());
   EXPECT_NEAR(world.current.velocity_n.y(), 0.3, 1e-15);
   w.set_wind(8.0, deg2rad(0.0), 5.0, Vec2::Zero(), world);
   EXPECT_NEAR(world.wind.velocity_ref_n.x(), -8.0, 1e-12);  // from the north: the air goes south
