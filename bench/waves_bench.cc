@@ -155,6 +155,7 @@ void BM_WavesStepCacheTracked(benchmark::State& state) {
     sea_at_boat(w, t, strips, track, jets, foils, motion, velocity, rate);
     benchmark::DoNotOptimize(jets.data());
     benchmark::DoNotOptimize(velocity.data());
+    benchmark::DoNotOptimize(rate.data());
     benchmark::ClobberMemory();
     strips[0].north += 0.03;
     t += 0.01;

@@ -153,7 +153,7 @@ void Weather::set_now(const Sample& a) {
 void Weather::tick(double t_s, const Vec2& boat_ne, World& w) {
   if (!active_) return;
   double elapsed = kTickS;  // since the previous tick
-  if (t_s >= tick_t_[1] + kTickS || t_s < tick_t_[0]) {  // a jump in time (either way): start over there
+  if (t_s >= tick_t_[1] + kTickS - kTickSlackS || t_s < tick_t_[0] - kTickSlackS) {  // a jump in time: start over there
     elapsed = std::max(0.0, t_s - tick_t_[0]);
     refill(t_s, boat_ne);
   } else {

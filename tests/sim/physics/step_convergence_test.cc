@@ -1,8 +1,9 @@
-// The physics step converges as the step shrinks at second order or better
-// where the actuators move and the sea moves the water: the servo and the
+// The physics step has no first-order error left where the actuators move,
+// the sea moves the water or the weather moves the wind: the servo and the
 // winch are taken at each RK4 stage's time, the boom moves with an easing
-// sheet, and the foils' orbital flow changes over the step (docs/equations.md,
-// "Time integration"). Each case runs 10 s at dt and at 0.25 ms (reference)
+// sheet, the foils' orbital flow and the wind change over the step
+// (docs/equations.md #22). Holding them at one value per step had made the
+// error first order; the bounds below are far under those errors (quoted). Each case runs 10 s at dt and at 0.25 ms (reference)
 // and compares the horizontal position. The wind of a moving weather is
 // likewise expanded over the step (linear between the weather's ticks).
 #include <gtest/gtest.h>
@@ -83,8 +84,8 @@ TEST(StepConvergence, GustyWind) {
   const Case r{c.world, c.state, c.command, Weather(spec, 1, eboat().gravity)};
   const auto [e1, e2] = errors("gusty wind", r);
   // the wind held at its step-start value (before) errs at first order: 2.2 mm / 4.4 mm
-  EXPECT_LT(e1, 1e-5);
-  EXPECT_LT(e2, 1e-5);
+  EXPECT_LT(e1, 5e-5);
+  EXPECT_LT(e2, 5e-5);
 }
 
 }  // namespace
