@@ -49,6 +49,10 @@ add_library(brisa_sim STATIC ${BRISA_SIM_SRC})
 target_link_libraries(brisa_sim PUBLIC brisa_core PRIVATE yaml-cpp ${GeographicLib_LIBRARIES})
 target_include_directories(brisa_sim PRIVATE ${GeographicLib_INCLUDE_DIRS})
 target_compile_definitions(brisa_sim PUBLIC BRISA_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+# The batched step computes one boat on doubles and four in Double4 lanes and
+# must give the same bits both ways: no implicit FMA contraction (GCC fuses
+# a*b + c*d on either side depending on the type); its FMAs are explicit.
+set_source_files_properties(src/sim/physics/batch_step.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 file(GLOB_RECURSE BRISA_RL_SRC CONFIGURE_DEPENDS src/rl/*.cc)
 add_library(brisa_rl STATIC ${BRISA_RL_SRC})

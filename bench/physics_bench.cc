@@ -5,6 +5,8 @@
 // Argument: number of wave components (0 = calm water).
 #include <benchmark/benchmark.h>
 
+#include <vector>
+
 #include "sim/bench_condition.h"
 #include "sim/io/boat_yaml.h"
 
@@ -35,6 +37,33 @@ void BM_Step(benchmark::State& state) {
       benchmark::Counter(c.dt_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Step)->Arg(0)->Arg(8)->Arg(16)->ArgName("waves");
+
+// Simulator::step_batch: boats stepped together in the lanes of one batched
+// step (the RL envs' physics); items = boat-steps; boats = 1 runs on doubles.
+void BM_StepBatch(benchmark::State& state) {
+  const BoatModel& m = eboat();
+  const BenchCondition c = make_bench_condition(m, static_cast<int>(state.range(0)));
+  const auto boats = static_cast<std::size_t>(state.range(1));
+  std::vector<Simulator> sims(boats, Simulator(m, c.world, c.dt_s));
+  std::vector<Simulator*> ptrs;
+  std::vector<const Actuation*> commands(boats, &c.command);
+  for (Simulator& s : sims) {
+    s.reset(c.state);
+    ptrs.push_back(&s);
+  }
+  long n = 0;
+  for (auto _ : state) {
+    Simulator::step_batch(ptrs, commands);
+    benchmark::DoNotOptimize(sims[0].state().eta);
+    if (++n == 100000) {
+      for (Simulator& s : sims) s.reset(c.state);
+      n = 0;
+    }
+  }
+  if (sims[0].state().diverged) state.SkipWithError("diverged");
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(boats));  // boat-steps per second
+}
+BENCHMARK(BM_StepBatch)->Args({0, 1})->Args({0, 4})->Args({8, 1})->Args({8, 4})->ArgNames({"waves", "boats"});
 
 // Gusty wind + an 8-component sea raised by it (bench_condition.h).
 void BM_StepWeather(benchmark::State& state) {

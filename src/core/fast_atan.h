@@ -52,19 +52,21 @@ inline double fast_atan2(double y, double x) {
   return y < 0.0 ? -a : a;
 }
 
-/// fast_atan2 on four lanes, y >= 0 (a foil's angle of attack in 0..pi):
-/// the same reduction and series without branches; 0 where x = y = 0.
-inline Double4 fast_atan2_upper(const Double4& y, const Double4& x) {
+/// fast_atan2 on four lanes (T = Double4) or one, y >= 0 (a foil's angle of
+/// attack in 0..pi): the same reduction and series without branches; 0 where
+/// x = y = 0.
+template <class T>
+inline T fast_atan2_upper(const T& y, const T& x) {
   constexpr double kPi = std::numbers::pi;
   constexpr double kTanPi8 = 0.41421356237309504880;
-  const Double4 ax = x < 0.0 ? -x : x;
-  const Double4 hi = ax > y ? ax : y;
-  const Double4 lo = ax > y ? y : ax;
+  const T ax = x < 0.0 ? -x : x;
+  const T hi = ax > y ? ax : y;
+  const T lo = ax > y ? y : ax;
   const auto big = lo > kTanPi8 * hi;  // t = lo/hi > tan(pi/8): (t - 1)/(t + 1) = (lo - hi)/(lo + hi)
-  const Double4 num = big ? lo - hi : lo;
-  const Double4 den = big ? lo + hi : hi;
-  const Double4 t = num / (hi == 0.0 ? 1.0 : den);
-  Double4 a = atan_small(t) + (big ? 0.25 * kPi : 0.0);
+  const T num = big ? lo - hi : lo;
+  const T den = big ? lo + hi : hi;
+  const T t = num / (hi == 0.0 ? 1.0 : den);
+  T a = atan_small(t) + (big ? 0.25 * kPi : 0.0);
   a = y > ax ? 0.5 * kPi - a : a;
   return x < 0.0 ? kPi - a : a;
 }

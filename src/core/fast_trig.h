@@ -21,6 +21,7 @@
 
 #include <bit>
 #include <cstdint>
+#include <type_traits>
 
 // Double4 is internal to inline code of one build: without AVX, GCC's
 // "AVX vector argument without AVX enabled changes the ABI" note is moot.
@@ -36,6 +37,31 @@ namespace brisa {
 using Double4 = double __attribute__((vector_size(4 * sizeof(double))));
 /// Four int32 lanes: table indices of Double4 lanes (__builtin_convertvector truncates).
 using Int4 = std::int32_t __attribute__((vector_size(4 * sizeof(std::int32_t))));
+
+/// Lane access for code written once for double (one lane) and Double4.
+inline double lane_get(double x, int) { return x; }
+inline double lane_get(const Double4& x, int j) { return x[j]; }
+inline void lane_set(double& x, int, double v) { x = v; }
+inline void lane_set(Double4& x, int j, double v) { x[j] = v; }
+/// Truncation to table indices (int, or Int4 lanes), and back.
+inline int lane_index(double x) { return static_cast<int>(x); }
+inline Int4 lane_index(const Double4& x) { return __builtin_convertvector(x, Int4); }
+inline int lane_index_get(int i, int) { return i; }
+inline int lane_index_get(const Int4& i, int j) { return i[j]; }
+inline double lane_real(int i) { return static_cast<double>(i); }
+inline Double4 lane_real(const Int4& i) { return __builtin_convertvector(i, Double4); }
+/// x in every lane of T.
+template <class T>
+inline T lane_splat(double x) {
+  if constexpr (std::is_same_v<T, double>)
+    return x;
+  else
+    return T{x, x, x, x};
+}
+template <class T>
+inline constexpr int kLanesOf = 1;
+template <>
+inline constexpr int kLanesOf<Double4> = 4;
 
 template <class T>
 struct SinCosOf {
@@ -169,6 +195,19 @@ inline Double4 sqrt4(const Double4& x) {
 #else
   Double4 r;
   for (int j = 0; j < 4; ++j) r[j] = __builtin_sqrt(x[j]);
+  return r;
+#endif
+}
+/// sqrt4's one-lane form.
+inline double sqrt4(double x) { return __builtin_sqrt(x); }
+/// a b + c rounded once, per lane (FMA).
+inline double fma_lanes(double a, double b, double c) { return __builtin_fma(a, b, c); }
+inline Double4 fma_lanes(const Double4& a, const Double4& b, const Double4& c) {
+#if defined(__FMA__) && !defined(__clang__)
+  return __builtin_ia32_vfmaddpd256(a, b, c);
+#else
+  Double4 r;
+  for (int j = 0; j < 4; ++j) r[j] = __builtin_fma(a[j], b[j], c[j]);
   return r;
 #endif
 }

@@ -1,12 +1,14 @@
 #include "rl/vector_env.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <thread>
 
 #include "rl/registry.h"
+#include "sim/physics/batch_step.h"
 
 namespace brisa::rl {
 
@@ -47,7 +49,28 @@ void VectorEnv::step(const float* actions, float* obs, float* rewards, std::uint
       throw std::invalid_argument("actions[" + std::to_string(k / ad) + "][" + std::to_string(k % ad) +
                                   "] = " + std::to_string(actions[k]) + ": must be finite, in [-1, 1]");
   pool_.parallel_for(num_envs(), [&](int begin, int end) {
-    StepResult r;
+    // the envs that step go in groups whose physics is batched (the same
+    // bits as one at a time, so the grouping does not matter)
+    std::array<WaypointEnv*, kBatchLanes> group;
+    std::array<const float*, kBatchLanes> acts;
+    std::array<float*, kBatchLanes> outs;
+    std::array<int, kBatchLanes> index;
+    std::array<StepResult, kBatchLanes> results;
+    std::size_t n = 0;
+    const auto flush = [&] {
+      WaypointEnv::step_group(std::span<WaypointEnv* const>(group.data(), n), acts.data(), outs.data(),
+                              results.data());
+      for (std::size_t q = 0; q < n; ++q) {
+        const int i = index[q];
+        const StepResult& r = results[q];
+        rewards[i] = static_cast<float>(r.reward);
+        terminated[i] = r.terminated;
+        truncated[i] = r.truncated;
+        infos[i] = r.info;
+        autoreset_[i] = r.terminated || r.truncated;
+      }
+      n = 0;
+    };
     for (int i = begin; i < end; ++i) {
       float* o = obs + od * i;
       if (autoreset_[i]) {
@@ -57,13 +80,13 @@ void VectorEnv::step(const float* actions, float* obs, float* rewards, std::uint
         autoreset_[i] = 0;
         continue;
       }
-      envs_[i].step(actions + ad * i, o, r);
-      rewards[i] = static_cast<float>(r.reward);
-      terminated[i] = r.terminated;
-      truncated[i] = r.truncated;
-      infos[i] = r.info;
-      autoreset_[i] = r.terminated || r.truncated;
+      group[n] = &envs_[i];
+      acts[n] = actions + ad * i;
+      outs[n] = o;
+      index[n++] = i;
+      if (n == group.size()) flush();
     }
+    if (n > 0) flush();
   });
 }
 

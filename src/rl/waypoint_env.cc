@@ -5,6 +5,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <array>
 
 #include "core/rotation.h"
 #include "core/units.h"
@@ -12,6 +13,7 @@
 #include "rl/observation.h"
 #include "rl/reward.h"
 #include "sim/fields/waves.h"
+#include "sim/physics/batch_step.h"
 
 namespace brisa::rl {
 
@@ -247,21 +249,56 @@ void WaypointEnv::observe(float* obs) {
   d_prev_ = nav.distance_m;
 }
 
-void WaypointEnv::step(const float* action, float* obs, StepResult& out) {
+void WaypointEnv::check_step(const float* action) const {
   if (!running_) throw std::logic_error("step() without a running episode: call reset() first");
-  const TaskSpec& t = *task_;
-  for (std::size_t i = 0; i < t.actions.size(); ++i)
+  for (std::size_t i = 0; i < task_->actions.size(); ++i)
     if (!std::isfinite(action[i]))
       throw std::invalid_argument("action[" + std::to_string(i) + "] = " + std::to_string(action[i]) +
                                   ": must be finite, in [-1, 1]");
+}
+
+void WaypointEnv::step(const float* action, float* obs, StepResult& out) {
+  WaypointEnv* env = this;
+  step_group(std::span<WaypointEnv* const>(&env, 1), &action, &obs, &out);
+}
+
+void WaypointEnv::step_group(std::span<WaypointEnv* const> envs, const float* const* actions, float* const* obs,
+                             StepResult* out) {
+  for (std::size_t i = 0; i < envs.size(); ++i) envs[i]->check_step(actions[i]);  // all before any change
+  for (std::size_t g = 0; g < envs.size(); g += kBatchLanes) {
+    const std::size_t n = std::min<std::size_t>(kBatchLanes, envs.size() - g);
+    std::array<bool, kBatchLanes> hit{};
+    for (std::size_t i = 0; i < n; ++i) envs[g + i]->set_command(actions[g + i]);
+    // the boats still sailing this substep share one batched physics step
+    for (int k = 0;; ++k) {
+      std::array<Simulator*, kBatchLanes> sims;
+      std::array<const Actuation*, kBatchLanes> commands;
+      std::array<std::size_t, kBatchLanes> which;
+      std::size_t m = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        WaypointEnv& e = *envs[g + i];
+        if (k >= e.substeps_ || e.sim_.state().diverged || hit[i]) continue;
+        sims[m] = &e.sim_;
+        commands[m] = &e.command_;
+        which[m++] = i;
+      }
+      if (m == 0) break;
+      Simulator::step_batch(std::span<Simulator* const>(sims.data(), m),
+                            std::span<const Actuation* const>(commands.data(), m));
+      for (std::size_t q = 0; q < m; ++q) hit[which[q]] = envs[g + which[q]]->collided();
+    }
+    for (std::size_t i = 0; i < n; ++i) envs[g + i]->finish_step(hit[i], obs[g + i], out[g + i]);
+  }
+}
+
+void WaypointEnv::set_command(const float* action) {
+  const TaskSpec& t = *task_;
   command_ = map_action(t.actions, t.propeller_mapping, *model_, action, command_);
   if (t.auto_sheet) command_.sheet_rad = 0.5 * std::abs(nav_.awa_rad);  // 0 head to wind, 90 deg running
-  bool hit = false;
-  for (int k = 0; k < substeps_ && !sim_.state().diverged && !hit; ++k) {
-    sim_.step(command_);
-    hit = collided();
-  }
+}
 
+void WaypointEnv::finish_step(bool hit, float* obs, StepResult& out) {
+  const TaskSpec& t = *task_;
   const double d_prev = d_prev_;
   const BoatState& s = sim_.state();
   out = StepResult{};

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "core/rng.h"
@@ -80,6 +81,12 @@ class WaypointEnv {
   /// One control period. Throws std::invalid_argument for a non-finite
   /// action and std::logic_error when no episode is running.
   void step(const float* action, float* obs, StepResult& out);
+  /// step() on several envs of one boat model at once: their physics steps
+  /// are batched four boats at a time (Simulator::step_batch), with the same
+  /// bits as step() on each. actions[i], obs[i], out[i] belong to envs[i];
+  /// every action is checked before any env changes.
+  static void step_group(std::span<WaypointEnv* const> envs, const float* const* actions, float* const* obs,
+                         StepResult* out);
 
   /// Changes the weather now (deterministic: it takes effect from the next
   /// physics step). Throws std::invalid_argument on invalid values.
@@ -105,6 +112,9 @@ class WaypointEnv {
   void place_obstacle(const ResetOptions& o, double bearing_rad);
   bool collided();
   void observe(float* obs);
+  void check_step(const float* action) const;  ///< throws as step() does
+  void set_command(const float* action);
+  void finish_step(bool hit, float* obs, StepResult& out);  ///< reward, termination, info
 
   std::shared_ptr<const TaskSpec> task_;
   std::shared_ptr<const BoatModel> model_;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 
 #include "sim/model/boat_model.h"
 #include "sim/physics/step.h"
@@ -33,6 +34,12 @@ class Simulator {
     if (weather_.active()) weather_.advance(state_.time_s, position(), world_);
     brisa::step(*model_, world_, a, dt_, state_, data_, &track_);
   }
+  /// Advances several simulators one physics step each, their boats in the
+  /// lanes of one batched step (sim/physics/batch_step.h): each as step()
+  /// would to rounding, and with the same bits whatever the others are (also
+  /// alone). No StepData is kept. sims[i] takes commands[i]; sims that share
+  /// no model or dt with the first are stepped alone.
+  static void step_batch(std::span<Simulator* const> sims, std::span<const Actuation* const> commands);
   /// Sets the weather and applies it to the world at the state's time.
   void set_weather(const Weather& w) {
     weather_ = w;

@@ -63,6 +63,33 @@ def test_bit_identical_for_one_two_and_eight_threads():
     assert digests[0] == digests[1] == digests[2]
 
 
+def test_env_i_of_a_vector_env_is_the_single_env_with_seed_plus_i():
+    # six envs: one batched group of four and one of two; random actions,
+    # episodes ending (and autoreset) along the way
+    v = brisa.make_vec("Eboat63-v0", 6, num_threads=2)
+    v.reset(seed=20)
+    singles = [brisa.make("Eboat63-v0") for _ in range(6)]
+    for i, s in enumerate(singles):
+        s.reset(seed=20 + i)
+    rng = np.random.default_rng(4)
+    restart = [False] * 6
+    ends = 0
+    for _ in range(60):
+        a = rng.uniform(-1, 1, (6, 3)).astype(np.float32)
+        obs, rew, term, trunc, _ = v.step(a)
+        for i, s in enumerate(singles):
+            if restart[i]:
+                o, _ = s.reset()
+                r = 0.0
+                restart[i] = False
+            else:
+                o, r, te, tr, _ = s.step(a[i])
+                restart[i] = te or tr
+                ends += te or tr
+            assert np.array_equal(obs[i], o) and rew[i] == np.float32(r)
+    assert ends >= 2
+
+
 def test_bad_actions_raise_value_error():
     v = brisa.make_vec("Eboat63-v0", 2, num_threads=2)
     v.reset(seed=0)

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -213,6 +214,58 @@ TEST(WaypointEnv, StepAfterTheEpisodeEndedNeedsAReset) {
   EXPECT_TRUE(r.truncated);
   EXPECT_FALSE(env->running());
   EXPECT_THROW(env->step(a, obs.data(), r), std::logic_error);
+}
+
+// step_group batches the envs' physics four boats at a time; each env gets
+// the bits it gets from step() alone, whatever its neighbours and episode
+// phase (groups of 4 + 2, envs ending at different steps, then reset).
+TEST(WaypointEnv, StepGroupGivesEachEnvTheBitsOfStepAlone) {
+  constexpr int kEnvs = 6;
+  std::vector<std::unique_ptr<WaypointEnv>> grouped, alone;
+  for (int i = 0; i < kEnvs; ++i) {
+    grouped.push_back(make_env("Eboat63-v0"));
+    alone.push_back(make_env("Eboat63-v0"));
+  }
+  std::vector<float> og(kEnvs * 5), oa(kEnvs * 5), act(kEnvs * 3);
+  EnvInfo info;
+  for (int i = 0; i < kEnvs; ++i) {
+    grouped[i]->reset(100 + i, {}, og.data() + 5 * i, info);
+    alone[i]->reset(100 + i, {}, oa.data() + 5 * i, info);
+  }
+  Rng rng(5);
+  int ends = 0;
+  for (int k = 0; k < 80; ++k) {
+    for (float& a : act) a = static_cast<float>(rng.uniform(-1.0, 1.0));
+    std::vector<WaypointEnv*> envs;
+    std::vector<const float*> acts;
+    std::vector<float*> obs;
+    for (int i = 0; i < kEnvs; ++i) {
+      if (!grouped[i]->running()) {  // ended: both restart from their streams
+        grouped[i]->reset(std::nullopt, {}, og.data() + 5 * i, info);
+        alone[i]->reset(std::nullopt, {}, oa.data() + 5 * i, info);
+      }
+      envs.push_back(grouped[i].get());
+      acts.push_back(act.data() + 3 * i);
+      obs.push_back(og.data() + 5 * i);
+    }
+    std::vector<StepResult> rg(kEnvs);
+    WaypointEnv::step_group(envs, acts.data(), obs.data(), rg.data());
+    for (int i = 0; i < kEnvs; ++i) {
+      StepResult ra;
+      alone[i]->step(act.data() + 3 * i, oa.data() + 5 * i, ra);
+      ASSERT_EQ(rg[i].reward, ra.reward) << "env " << i << " step " << k;
+      ASSERT_EQ(rg[i].terminated, ra.terminated);
+      ASSERT_EQ(rg[i].truncated, ra.truncated);
+      ends += rg[i].terminated || rg[i].truncated;
+      const BoatState& a = grouped[i]->simulator().state();
+      const BoatState& b = alone[i]->simulator().state();
+      ASSERT_EQ(a.eta, b.eta) << "env " << i << " step " << k;
+      ASSERT_EQ(a.nu, b.nu);
+      ASSERT_EQ(a.boom_rad, b.boom_rad);
+    }
+    ASSERT_EQ(std::memcmp(og.data(), oa.data(), og.size() * sizeof(float)), 0) << "step " << k;
+  }
+  EXPECT_GE(ends, 3);  // episodes ended and restarted along the way
 }
 
 TEST(WaypointEnv, Eboat53StartsHeadingAtTheWaypoint) {

@@ -1,6 +1,8 @@
 #include "agents/common/train_env.h"
 
 #include <algorithm>
+#include <array>
+#include <span>
 #include <stdexcept>
 
 #include "core/error.h"
@@ -9,6 +11,7 @@
 #include "rl/classic/pendulum.h"
 #include "rl/registry.h"
 #include "rl/waypoint_env.h"
+#include "sim/physics/batch_step.h"
 
 namespace brisa::agents {
 
@@ -31,6 +34,7 @@ class WaypointTrainEnv final : public TrainEnv {
     env_.step(action, obs, r);
     return {static_cast<float>(r.reward), r.terminated, r.truncated, r.info.is_success};
   }
+  rl::WaypointEnv* waypoint_env() override { return &env_; }
 
  private:
   rl::WaypointEnv env_;
@@ -113,24 +117,53 @@ void TrainVecEnv::step(const float* actions, float* obs, float* rewards, std::ui
                        std::uint8_t* truncated, float* final_obs) {
   const int dim = space_.dim();
   pool_.parallel_for(num_envs(), [&](int begin, int end) {
-    for (int i = begin; i < end; ++i) {
+    const auto finish = [&](int i, float* o, const EnvStepOut& r) {
       Slot& s = envs_[static_cast<std::size_t>(i)];
-      const float* a = actions + static_cast<std::ptrdiff_t>(i) * dim;
-      float* o = obs + static_cast<std::ptrdiff_t>(i) * obs_dim_;
-      s.actions.insert(s.actions.end(), a, a + dim);
-      const EnvStepOut r = s.env->step(a, o);
       s.ret += r.reward;
       ++s.length;
       rewards[i] = r.reward;
       terminated[i] = r.terminated;
       truncated[i] = r.truncated && !r.terminated;
       ended_flag_[static_cast<std::size_t>(i)] = r.terminated || r.truncated;
-      if (!(r.terminated || r.truncated)) continue;
+      if (!(r.terminated || r.truncated)) return;
       std::copy(o, o + obs_dim_, final_obs + static_cast<std::ptrdiff_t>(i) * obs_dim_);
       ended_slot_[static_cast<std::size_t>(i)] = {i, s.ret, s.length, r.success};
       ++s.episode;
       start_episode(i, o);
+    };
+    // waypoint envs step in groups whose physics is batched (the same bits
+    // as one at a time: the grouping does not change a run)
+    std::array<rl::WaypointEnv*, kBatchLanes> group;
+    std::array<const float*, kBatchLanes> acts;
+    std::array<float*, kBatchLanes> outs;
+    std::array<int, kBatchLanes> index;
+    std::array<rl::StepResult, kBatchLanes> results;
+    std::size_t n = 0;
+    const auto flush = [&] {
+      rl::WaypointEnv::step_group(std::span<rl::WaypointEnv* const>(group.data(), n), acts.data(), outs.data(),
+                                  results.data());
+      for (std::size_t q = 0; q < n; ++q) {
+        const rl::StepResult& r = results[q];
+        finish(index[q], outs[q], {static_cast<float>(r.reward), r.terminated, r.truncated, r.info.is_success});
+      }
+      n = 0;
+    };
+    for (int i = begin; i < end; ++i) {
+      Slot& s = envs_[static_cast<std::size_t>(i)];
+      const float* a = actions + static_cast<std::ptrdiff_t>(i) * dim;
+      float* o = obs + static_cast<std::ptrdiff_t>(i) * obs_dim_;
+      s.actions.insert(s.actions.end(), a, a + dim);
+      if (rl::WaypointEnv* w = s.env->waypoint_env()) {
+        group[n] = w;
+        acts[n] = a;
+        outs[n] = o;
+        index[n++] = i;
+        if (n == group.size()) flush();
+      } else {
+        finish(i, o, s.env->step(a, o));
+      }
     }
+    if (n > 0) flush();
   });
   ended_.clear();
   for (int i = 0; i < num_envs(); ++i)

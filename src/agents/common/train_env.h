@@ -16,6 +16,10 @@
 
 #include "rl/thread_pool.h"
 
+namespace brisa::rl {
+class WaypointEnv;
+}
+
 namespace brisa::agents {
 
 /// A Box (continuous, bounds per component) or Discrete(n) action space.
@@ -41,6 +45,9 @@ class TrainEnv {
   virtual void reset(std::uint64_t seed, float* obs) = 0;
   /// action: dim() floats (a discrete index as a float).
   virtual EnvStepOut step(const float* action, float* obs) = 0;
+  /// The waypoint env behind a task's TrainEnv (stepped in groups by
+  /// TrainVecEnv: rl::WaypointEnv::step_group), else nullptr.
+  virtual rl::WaypointEnv* waypoint_env() { return nullptr; }
 };
 
 using TrainEnvFactory = std::function<std::unique_ptr<TrainEnv>()>;

@@ -94,11 +94,25 @@ EvalResult evaluate(std::shared_ptr<const rl::TaskSpec> task, Policy& policy, co
           throw std::invalid_argument("evaluate: policy '" + policy.name() + "' returned a non-finite action");
     }
     pool.parallel_for(n, [&](int begin, int end) {
-      rl::StepResult r;
+      // the running episodes step in groups whose physics is batched (the
+      // same bits as one env at a time)
+      std::vector<rl::WaypointEnv*> group;
+      std::vector<const float*> acts;
+      std::vector<float*> outs;
+      std::vector<int> index;
       for (int i = begin; i < end; ++i) {
+        if (slots[i].episode < 0) continue;
+        group.push_back(&envs[i]);
+        acts.push_back(act.data() + ad * i);
+        outs.push_back(obs.data() + od * i);
+        index.push_back(i);
+      }
+      std::vector<rl::StepResult> results(group.size());
+      rl::WaypointEnv::step_group(group, acts.data(), outs.data(), results.data());
+      for (std::size_t q = 0; q < group.size(); ++q) {
+        const int i = index[q];
+        const rl::StepResult& r = results[q];
         Slot& s = slots[i];
-        if (s.episode < 0) continue;
-        envs[i].step(act.data() + ad * i, obs.data() + od * i, r);
         s.r.length = r.info.episode_length;
         s.r.episode_return = r.info.episode_return;
         s.r.final_distance_m = r.info.distance_m;

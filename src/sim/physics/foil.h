@@ -52,42 +52,45 @@ inline void foil_force(const Foil& foil, double cx, double cy, const Vec3& flow,
   out.force = Vec3(k * (cd * vx - lift * vy), k * (cd * vy + lift * vx), 0.0);
 }
 
-/// Four foils at once, lane j = foil j: the same arithmetic as foil_force
-/// (an idle lane has k = 0 and any table). (cx, cy): unit chords; (vx, vy):
-/// flows in the body x-y plane; k: 0.5 rho A of each foil; coeffs: the
-/// foils' tables.
-struct FoilLanes {
-  Double4 fx, fy;  ///< force [N]
-  Double4 speed, alpha, cl, cd;
+/// Four foils at once (T = Double4), lane j = foil j, or one (T = double):
+/// the same arithmetic as foil_force (an idle lane has k = 0 and any table).
+/// (cx, cy): unit chords; (vx, vy): flows in the body x-y plane; k: 0.5 rho
+/// A of each foil; coeffs: the foils' tables, one per lane.
+template <class T>
+struct FoilLanesOf {
+  T fx, fy;  ///< force [N]
+  T speed, alpha, cl, cd;
 };
-inline FoilLanes foil_forces(const FoilCoefficients* const coeffs[4], const Double4& k, const Double4& cx,
-                             const Double4& cy, const Double4& vx, const Double4& vy) {
-  FoilLanes out;
-  const Double4 v2 = vx * vx + vy * vy;
+using FoilLanes = FoilLanesOf<Double4>;
+template <class T>
+inline FoilLanesOf<T> foil_forces(const FoilCoefficients* const coeffs[], const T& k, const T& cx, const T& cy,
+                                  const T& vx, const T& vy) {
+  FoilLanesOf<T> out;
+  const T v2 = vx * vx + vy * vy;
   const auto moving = v2 >= 1e-12;
-  const Double4 cross = cx * vy - cy * vx;
-  const Double4 dot = cx * vx + cy * vy;
+  const T cross = cx * vy - cy * vx;
+  const T dot = cx * vx + cy * vy;
   out.alpha = moving ? fast_atan2_upper(cross < 0.0 ? -cross : cross, dot) : 0.0;
   // FoilCoefficients::lookup on each lane
   constexpr int kN = FoilCoefficients::kN;
-  Double4 x = out.alpha * (180.0 / 3.14159265358979323846);
+  T x = out.alpha * (180.0 / 3.14159265358979323846);
   x = x > 0.0 ? (x < 180.0 ? x : 180.0) : 0.0;
-  Int4 i = __builtin_convertvector(x, Int4);
+  auto i = lane_index(x);
   i = i > kN - 2 ? kN - 2 : i;
-  const Double4 f = x - __builtin_convertvector(i, Double4);
-  Double4 cl0, cl1, cd0, cd1;
-  for (int j = 0; j < 4; ++j) {
-    const auto n = static_cast<std::size_t>(i[j]);
-    cl0[j] = coeffs[j]->cl[n];
-    cl1[j] = coeffs[j]->cl[n + 1];
-    cd0[j] = coeffs[j]->cd[n];
-    cd1[j] = coeffs[j]->cd[n + 1];
+  const T f = x - lane_real(i);
+  T cl0, cl1, cd0, cd1;
+  for (int j = 0; j < kLanesOf<T>; ++j) {
+    const auto n = static_cast<std::size_t>(lane_index_get(i, j));
+    lane_set(cl0, j, coeffs[j]->cl[n]);
+    lane_set(cl1, j, coeffs[j]->cl[n + 1]);
+    lane_set(cd0, j, coeffs[j]->cd[n]);
+    lane_set(cd1, j, coeffs[j]->cd[n + 1]);
   }
   out.cl = moving ? cl0 + f * (cl1 - cl0) : 0.0;
   out.cd = moving ? cd0 + f * (cd1 - cd0) : 0.0;
   out.speed = moving ? sqrt4(v2) : 0.0;
-  const Double4 ks = k * out.speed;
-  const Double4 lift = cross < 0.0 ? -out.cl : out.cl;
+  const T ks = k * out.speed;
+  const T lift = cross < 0.0 ? -out.cl : out.cl;
   out.fx = ks * (out.cd * vx - lift * vy);
   out.fy = ks * (out.cd * vy + lift * vx);
   return out;

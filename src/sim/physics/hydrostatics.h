@@ -30,25 +30,27 @@ inline double strip_buoyancy(const BoatModel& m, double axis_depth_m) {
   return m.rho_g_water * m.strip_length_m * r * r * m.segment.area_ratio((r + axis_depth_m) / r);
 }
 
-/// SegmentAreaTable::area_ratio on four lanes, branch-free: u is clamped to
-/// [0, 1] (NaN to 0), where the cubic Hermite gives the table's end values.
-inline Double4 area_ratio(const SegmentAreaTable& tab, Double4 u) {
+/// SegmentAreaTable::area_ratio on four lanes (T = Double4) or one,
+/// branch-free: u is clamped to [0, 1] (NaN to 0), where the cubic Hermite
+/// gives the table's end values.
+template <class T>
+inline T area_ratio(const SegmentAreaTable& tab, T u) {
   constexpr int kN = SegmentAreaTable::kN;
   u = u > 0.0 ? u : 0.0;
   u = u < 1.0 ? u : 1.0;
-  const Double4 x = sqrt4(u) * kN;
-  Int4 i = __builtin_convertvector(x, Int4);
+  const T x = sqrt4(u) * kN;
+  auto i = lane_index(x);
   i = i < kN ? i : kN - 1;
-  const Double4 t = x - __builtin_convertvector(i, Double4);
-  Double4 g0, d0, g1, d1;
-  for (int j = 0; j < 4; ++j) {
-    const auto k = static_cast<std::size_t>(i[j]);
-    g0[j] = tab.g[k];
-    d0[j] = tab.dg[k];
-    g1[j] = tab.g[k + 1];
-    d1[j] = tab.dg[k + 1];
+  const T t = x - lane_real(i);
+  T g0, d0, g1, d1;
+  for (int j = 0; j < kLanesOf<T>; ++j) {
+    const auto k = static_cast<std::size_t>(lane_index_get(i, j));
+    lane_set(g0, j, tab.g[k]);
+    lane_set(d0, j, tab.dg[k]);
+    lane_set(g1, j, tab.g[k + 1]);
+    lane_set(d1, j, tab.dg[k + 1]);
   }
-  const Double4 t2 = t * t, t3 = t2 * t;
+  const T t2 = t * t, t3 = t2 * t;
   constexpr double w = 1.0 / kN;
   // cubic Hermite basis, as SegmentAreaTable::area_ratio
   return (2 * t3 - 3 * t2 + 1) * g0 + (t3 - 2 * t2 + t) * w * d0 + (-2 * t3 + 3 * t2) * g1 +
