@@ -48,6 +48,17 @@ inline V3<T> cross(const V3<T>& a, const V3<T>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
+// One boat (T = double) still runs the lane-wise kernels four-wide, over
+// its own angles, strips and foils: their per-lane arithmetic is that of the
+// four-boat lanes, so the bits are the same, at about the cost of step().
+template <class T>
+inline constexpr bool kOneBoat = std::is_same_v<T, double>;
+
+inline std::array<SinCos, 4> sincos_of(double a, double b, double c, double d) {
+  const SinCosOf<Double4> s = fast_sincos(Double4{a, b, c, d});
+  return {{{s.sin[0], s.cos[0]}, {s.sin[1], s.cos[1]}, {s.sin[2], s.cos[2]}, {s.sin[3], s.cos[3]}}};
+}
+
 // The integrated variables of four boats, and the inputs of one RK4 stage
 // that are not integrated: the sheet limit and its rate, the rudder's chord.
 template <class T>
@@ -88,14 +99,19 @@ inline V3<T> sail_point(const BoatModel& m, const SinCosOf<T>& boom) {
 template <class T>
 void prepare_lanes(const BoatModel& m, std::span<const BatchBoat> boats, const int* src, const StepCache* sea,
                    Lanes<T>& s, LaneCache<T>& lc) {
-  const SinCosOf<T> phi = fast_sincos(s.eta[3]), th = fast_sincos(s.eta[4]), boom = fast_sincos(s.boom);
+  T rudder;
+  for (int j = 0; j < kLanesOf<T>; ++j) lane_set(rudder, j, boats[src[j]].state->rudder_rad);
+  SinCosOf<T> phi, th, boom, rc;  // rc: the rudder angle, + = trailing edge to starboard
+  if constexpr (kOneBoat<T>) {
+    const auto q = sincos_of(s.eta[3], s.eta[4], s.boom, rudder);
+    phi = q[0], th = q[1], boom = q[2], rc = q[3];
+  } else {
+    phi = fast_sincos(s.eta[3]), th = fast_sincos(s.eta[4]), boom = fast_sincos(s.boom), rc = fast_sincos(rudder);
+  }
   const T r20 = 0.0 - th.sin, r21 = th.cos * phi.sin, r22 = th.cos * phi.cos;
   const V3<T> ce = sail_point(m, boom);
   const T h_sail = 0.0 - (s.eta[2] + fm(r22, ce.z, fm(r21, ce.y, r20 * ce.x)));
   const T h_windage = 0.0 - (s.eta[2] + dot3(r20, r21, r22, m.windage_point));
-  T rudder;
-  for (int j = 0; j < kLanesOf<T>; ++j) lane_set(rudder, j, boats[src[j]].state->rudder_rad);
-  const SinCosOf<T> rc = fast_sincos(rudder);  // + = trailing edge to starboard
   s.rudder_cx = 0.0 - rc.cos;
   s.rudder_cy = rc.sin;
   lc.t0 = s.time;
@@ -110,9 +126,16 @@ void prepare_lanes(const BoatModel& m, std::span<const BatchBoat> boats, const i
   const T hw = h_windage > WindField::kMinHeight ? h_windage : WindField::kMinHeight;
   const auto uniform = alpha == 0.0;
   lc.shear_h0 = h0;
-  lc.shear_f0 = uniform ? 1.0 : lane_pow(h0 * inv_ref, alpha);
+  T f0, fw;
+  if constexpr (kOneBoat<T>) {
+    const Double4 f = lane_pow(Double4{h0 * inv_ref, hw * inv_ref, 1.0, 1.0}, lane_splat<Double4>(alpha));
+    f0 = f[0], fw = f[1];
+  } else {
+    f0 = lane_pow(h0 * inv_ref, alpha), fw = lane_pow(hw * inv_ref, alpha);
+  }
+  lc.shear_f0 = uniform ? 1.0 : f0;
   lc.shear_slope = lc.shear_f0 * alpha / h0;
-  lc.windage_shear = uniform ? 1.0 : lane_pow(hw * inv_ref, alpha);
+  lc.windage_shear = uniform ? 1.0 : fw;
   for (int j = 0; j < kLanesOf<T>; ++j) {
     const BatchBoat& b = boats[src[j]];
     const WindField& wind = b.world->wind;
@@ -165,8 +188,13 @@ LaneDeriv<T> evaluate(const BoatModel& m, const LaneCache<T>& c, const Lanes<T>&
   const V3<T> w{s.nu[3], s.nu[4], s.nu[5]};
 
   // kinematics: eta_dot = J(eta) nu
-  const SinCosOf<T> phi = fast_sincos(s.eta[3]), th = fast_sincos(s.eta[4]), psi = fast_sincos(s.eta[5]),
-                     boom = fast_sincos(s.boom);
+  SinCosOf<T> phi, th, psi, boom;
+  if constexpr (kOneBoat<T>) {
+    const auto q = sincos_of(s.eta[3], s.eta[4], s.eta[5], s.boom);
+    phi = q[0], th = q[1], psi = q[2], boom = q[3];
+  } else {
+    phi = fast_sincos(s.eta[3]), th = fast_sincos(s.eta[4]), psi = fast_sincos(s.eta[5]), boom = fast_sincos(s.boom);
+  }
   const T cphi = phi.cos, sphi = phi.sin, cth = th.cos, sth = th.sin, cpsi = psi.cos, spsi = psi.sin;
   const T r00 = cpsi * cth, r01 = -spsi * cphi + cpsi * sth * sphi, r02 = spsi * sphi + cpsi * cphi * sth;
   const T r10 = spsi * cth, r11 = cpsi * cphi + sphi * sth * spsi, r12 = -cpsi * sphi + sth * spsi * cphi;
@@ -200,20 +228,43 @@ LaneDeriv<T> evaluate(const BoatModel& m, const LaneCache<T>& c, const Lanes<T>&
   T f_sum{}, frx{}, fry{}, frz{};
   const T radius = T{} + m.strip_radius_m, inv_radius = T{} + 1.0 / m.strip_radius_m;
   const double force_scale = m.rho_g_water * m.strip_length_m * m.strip_radius_m * m.strip_radius_m;
-  for (int i = 0; i < m.n_strips; ++i) {
-    const Vec3& r = m.strip_pos[static_cast<std::size_t>(i)];
-    const auto k = static_cast<std::size_t>(i);
-    T depth = s.eta[2] + dot3(r20, r21, r22, r);
-    if (c.surface) {
-      const T dpn = s.eta[0] + dot3(r00, r01, r02, r) - c.p0n[k];
-      const T dpe = s.eta[1] + dot3(r10, r11, r12, r) - c.p0e[k];
-      depth += fm(c.dzeta_dt[k], dt, fm(c.dzeta_de[k], dpe, fm(c.dzeta_dn[k], dpn, c.zeta[k])));
-    }
-    const T fb = force_scale * area_ratio(m.segment, (radius + depth) * inv_radius);
+  const auto add_strip = [&](const Vec3& r, const T& fb) {
     f_sum += fb;
     frx = fm(r.x(), fb, frx);
     fry = fm(r.y(), fb, fry);
     frz = fm(r.z(), fb, frz);
+  };
+  if constexpr (kOneBoat<T>) {  // four strips at once (padding repeats the last strip)
+    for (int b = 0; b < m.n_strips; b += 4) {
+      Double4 rx, ry, rz, p0n, p0e, zeta, dzn, dze, dzt;
+      for (int q = 0; q < 4; ++q) {
+        const auto k = static_cast<std::size_t>(std::min(b + q, m.n_strips - 1));
+        rx[q] = m.strip_pos[k].x(), ry[q] = m.strip_pos[k].y(), rz[q] = m.strip_pos[k].z();
+        p0n[q] = c.p0n[k], p0e[q] = c.p0e[k], zeta[q] = c.zeta[k];
+        dzn[q] = c.dzeta_dn[k], dze[q] = c.dzeta_de[k], dzt[q] = c.dzeta_dt[k];
+      }
+      const auto at = [](double x) { return lane_splat<Double4>(x); };
+      Double4 depth = s.eta[2] + fm(rz, at(r22), fm(ry, at(r21), r20 * rx));
+      if (c.surface) {
+        const Double4 dpn = s.eta[0] + fm(rz, at(r02), fm(ry, at(r01), r00 * rx)) - p0n;
+        const Double4 dpe = s.eta[1] + fm(rz, at(r12), fm(ry, at(r11), r10 * rx)) - p0e;
+        depth += fm(dzt, at(dt), fm(dze, dpe, fm(dzn, dpn, zeta)));
+      }
+      const Double4 fb = force_scale * area_ratio(m.segment, (radius + depth) * inv_radius);
+      for (int q = 0; q < 4 && b + q < m.n_strips; ++q) add_strip(m.strip_pos[static_cast<std::size_t>(b + q)], fb[q]);
+    }
+  } else {  // one strip of four boats at a time
+    for (int i = 0; i < m.n_strips; ++i) {
+      const Vec3& r = m.strip_pos[static_cast<std::size_t>(i)];
+      const auto k = static_cast<std::size_t>(i);
+      T depth = s.eta[2] + dot3(r20, r21, r22, r);
+      if (c.surface) {
+        const T dpn = s.eta[0] + dot3(r00, r01, r02, r) - c.p0n[k];
+        const T dpe = s.eta[1] + dot3(r10, r11, r12, r) - c.p0e[k];
+        depth += fm(c.dzeta_dt[k], dt, fm(c.dzeta_de[k], dpe, fm(c.dzeta_dn[k], dpn, c.zeta[k])));
+      }
+      add_strip(r, force_scale * area_ratio(m.segment, (radius + depth) * inv_radius));
+    }
   }
   // a product of model constants enters as a lane value, so that one boat
   // (T = double) contracts it into the same FMAs as four (Double4) do
@@ -293,15 +344,34 @@ LaneDeriv<T> evaluate(const BoatModel& m, const LaneCache<T>& c, const Lanes<T>&
       {&m.rudder, T{} + m.rudder_cp.x(), T{} + m.rudder_cp.y(), s.rudder_cx, s.rudder_cy, m.rudder_cp.z()},
       {&m.keel, T{} + m.keel_cp.x(), T{} + m.keel_cp.y(), T{} - 1.0, T{}, m.keel_cp.z()}};
   FoilLanesOf<T> fl[3];
-  T fx{}, fy{}, mx{}, my{}, mz{};
+  T flow_x[3], flow_y[3];
   for (int f = 0; f < 3; ++f) {
     const FoilIn& in = foils[f];
     const T scale = f == kSail ? shear : T{} + 1.0;
-    const T flow_x = scale * fluid[f].x - (v.x + (w.y * in.pz - w.z * in.py));
-    const T flow_y = scale * fluid[f].y - (v.y + (w.z * in.px - w.x * in.pz));
-    const FoilCoefficients* const coeffs[4] = {&in.foil->coeffs, &in.foil->coeffs, &in.foil->coeffs,
-                                               &in.foil->coeffs};
-    fl[f] = foil_forces(coeffs, T{} + in.foil->half_rho_area, in.cx, in.cy, flow_x, flow_y);
+    flow_x[f] = scale * fluid[f].x - (v.x + (w.y * in.pz - w.z * in.py));
+    flow_y[f] = scale * fluid[f].y - (v.y + (w.z * in.px - w.x * in.pz));
+  }
+  if constexpr (kOneBoat<T>) {  // the three foils at once (the fourth lane repeats the keel)
+    const FoilCoefficients* const coeffs[4] = {&m.sail.coeffs, &m.rudder.coeffs, &m.keel.coeffs, &m.keel.coeffs};
+    const auto lanes = [&](auto field) {
+      return Double4{field(foils[0]), field(foils[1]), field(foils[2]), field(foils[2])};
+    };
+    const Double4 k = lanes([](const FoilIn& in) { return in.foil->half_rho_area; });
+    const Double4 cx = lanes([](const FoilIn& in) { return in.cx; });
+    const Double4 cy = lanes([](const FoilIn& in) { return in.cy; });
+    const FoilLanes all = foil_forces(coeffs, k, cx, cy, Double4{flow_x[0], flow_x[1], flow_x[2], flow_x[2]},
+                                      Double4{flow_y[0], flow_y[1], flow_y[2], flow_y[2]});
+    for (int f = 0; f < 3; ++f) fl[f] = {all.fx[f], all.fy[f], all.speed[f], all.alpha[f], all.cl[f], all.cd[f]};
+  } else {
+    for (int f = 0; f < 3; ++f) {
+      const FoilCoefficients* const coeffs[4] = {&foils[f].foil->coeffs, &foils[f].foil->coeffs,
+                                                 &foils[f].foil->coeffs, &foils[f].foil->coeffs};
+      fl[f] = foil_forces(coeffs, T{} + foils[f].foil->half_rho_area, foils[f].cx, foils[f].cy, flow_x[f], flow_y[f]);
+    }
+  }
+  T fx{}, fy{}, mx{}, my{}, mz{};
+  for (int f = 0; f < 3; ++f) {
+    const FoilIn& in = foils[f];
     fx += fl[f].fx;
     fy += fl[f].fy;
     mx = fma_lanes(T{} - in.pz, fl[f].fy, mx);  // explicit FMAs: see mg above
@@ -420,7 +490,13 @@ void step_lanes(const BoatModel& m, double dt, std::span<const BatchBoat> boats)
     lane_set(lr_end, j, sheet[b].rate_at(dt));
   }
   prepare_lanes(m, boats, src.data(), cache.data(), s0, lc);
-  const SinCosOf<T> rh = fast_sincos(r_half), re = fast_sincos(r_end);
+  SinCosOf<T> rh, re;
+  if constexpr (kOneBoat<T>) {
+    const auto q = sincos_of(r_half, r_end, r_end, r_end);
+    rh = q[0], re = q[1];
+  } else {
+    rh = fast_sincos(r_half), re = fast_sincos(r_end);
+  }
 
   // classic RK4, as step()
   s0.limit_rate = lr0;
