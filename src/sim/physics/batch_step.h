@@ -5,7 +5,8 @@
 // a lane agrees with step() to rounding, not bit for bit. A lane's result
 // depends only on its own boat: the same boat gives the same bits in any
 // lane, next to any other boats, and alone (one boat runs the same
-// arithmetic on doubles instead of lanes).
+// arithmetic on doubles, its lane-wise kernels four-wide over its own
+// angles, strips and foils).
 #pragma once
 
 #include <span>
