@@ -4,7 +4,9 @@
 // with s = (m - 1)/(m + 1) (|s| <= 0.172, series to s^23); exp: y = n ln 2
 // + r, |r| <= ln(2)/2, Taylor series to r^13, times 2^n. Relative error
 // below 1e-15 for |a ln x| <= 700 (tests/core/lane_pow_test.cc); the same
-// bits per lane for double and Double4 (with the FMAs spelled out).
+// bits per lane for double and Double4 (with the FMAs spelled out). The exp
+// is fast_exp's method (core/fast_trig.h) in Horner form on any lane type;
+// fast_exp stays double-only and Estrin-shaped, the wave field's bits.
 #pragma once
 
 #include <bit>

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
+#include <span>
 #include <string>
 #include <thread>
 
@@ -79,6 +80,12 @@ EvalResult evaluate(std::shared_ptr<const rl::TaskSpec> task, Policy& policy, co
   EvalResult res;
   res.per_episode.resize(static_cast<std::size_t>(o.episodes));
   rl::ThreadPool pool(threads);
+  // step_group's arguments, one slot per env
+  std::vector<rl::WaypointEnv*> group(static_cast<std::size_t>(n));
+  std::vector<const float*> acts(static_cast<std::size_t>(n));
+  std::vector<float*> outs(static_cast<std::size_t>(n));
+  std::vector<int> index(static_cast<std::size_t>(n));
+  std::vector<rl::StepResult> results(static_cast<std::size_t>(n));
 
   int next = 0, active = 0;
   for (int i = 0; i < n; ++i, ++next, ++active) {
@@ -95,21 +102,20 @@ EvalResult evaluate(std::shared_ptr<const rl::TaskSpec> task, Policy& policy, co
     }
     pool.parallel_for(n, [&](int begin, int end) {
       // the running episodes step in groups whose physics is batched (the
-      // same bits as one env at a time)
-      std::vector<rl::WaypointEnv*> group;
-      std::vector<const float*> acts;
-      std::vector<float*> outs;
-      std::vector<int> index;
+      // same bits as one env at a time); a block fills its own range of the
+      // buffers, from its start
+      std::size_t m = static_cast<std::size_t>(begin);
       for (int i = begin; i < end; ++i) {
         if (slots[i].episode < 0) continue;
-        group.push_back(&envs[i]);
-        acts.push_back(act.data() + ad * i);
-        outs.push_back(obs.data() + od * i);
-        index.push_back(i);
+        group[m] = &envs[i];
+        acts[m] = act.data() + ad * i;
+        outs[m] = obs.data() + od * i;
+        index[m++] = i;
       }
-      std::vector<rl::StepResult> results(group.size());
-      rl::WaypointEnv::step_group(group, acts.data(), outs.data(), results.data());
-      for (std::size_t q = 0; q < group.size(); ++q) {
+      const auto first = static_cast<std::size_t>(begin), count = m - first;
+      rl::WaypointEnv::step_group(std::span<rl::WaypointEnv* const>(group.data() + first, count), acts.data() + first,
+                                  outs.data() + first, results.data() + first);
+      for (std::size_t q = first; q < m; ++q) {
         const int i = index[q];
         const rl::StepResult& r = results[q];
         Slot& s = slots[i];

@@ -198,7 +198,7 @@ LaneDeriv<T> evaluate(const BoatModel& m, const LaneCache<T>& c, const Lanes<T>&
   const T cphi = phi.cos, sphi = phi.sin, cth = th.cos, sth = th.sin, cpsi = psi.cos, spsi = psi.sin;
   const T r00 = cpsi * cth, r01 = -spsi * cphi + cpsi * sth * sphi, r02 = spsi * sphi + cpsi * cphi * sth;
   const T r10 = spsi * cth, r11 = cpsi * cphi + sphi * sth * spsi, r12 = -cpsi * sphi + sth * spsi * cphi;
-  const T r20 = 0.0 - sth, r21 = cth * sphi, r22 = cth * cphi;  // not -sth: see mg below
+  const T r20 = 0.0 - sth, r21 = cth * sphi, r22 = cth * cphi;
   out.eta_dot[0] = fm(r02, v.z, fm(r01, v.y, r00 * v.x));
   out.eta_dot[1] = fm(r12, v.z, fm(r11, v.y, r10 * v.x));
   out.eta_dot[2] = fm(r22, v.z, fm(r21, v.y, r20 * v.x));
@@ -266,8 +266,7 @@ LaneDeriv<T> evaluate(const BoatModel& m, const LaneCache<T>& c, const Lanes<T>&
       add_strip(r, force_scale * area_ratio(m.segment, (radius + depth) * inv_radius));
     }
   }
-  // a product of model constants enters as a lane value, so that one boat
-  // (T = double) contracts it into the same FMAs as four (Double4) do
+  // gravity at the CG and buoyancy together
   const T mg = T{} + m.mass_kg * m.gravity;
   const V3<T> fr{fma_lanes(mg, T{} + m.r_g.x(), -frx), fma_lanes(mg, T{} + m.r_g.y(), -fry),
                  fma_lanes(mg, T{} + m.r_g.z(), -frz)};
@@ -374,7 +373,7 @@ LaneDeriv<T> evaluate(const BoatModel& m, const LaneCache<T>& c, const Lanes<T>&
     const FoilIn& in = foils[f];
     fx += fl[f].fx;
     fy += fl[f].fy;
-    mx = fma_lanes(T{} - in.pz, fl[f].fy, mx);  // explicit FMAs: see mg above
+    mx = fma_lanes(T{} - in.pz, fl[f].fy, mx);
     my = fma_lanes(T{} + in.pz, fl[f].fx, my);
     mz += fma_lanes(in.px, fl[f].fy, -(in.py * fl[f].fx));
   }
@@ -546,13 +545,7 @@ void step_lanes(const BoatModel& m, double dt, std::span<const BatchBoat> boats)
     s.rudder_rad = lane_get(r_end, j);
     s.sheet_limit_rad = lane_get(lim_end, j);
     hold_boom_in_sheet(s, lane_get(lr_end, j));  // inelastic stop at the sheet limit
-    if (!state_ok(s)) {
-      const Rng rng = s.rng;
-      s = start[j];
-      s.rng = rng;
-      s.diverged = true;
-      if (boats[j].track) boats[j].track->clear();
-    }
+    keep_or_flag(s, start[j], boats[j].track);
   }
 }
 

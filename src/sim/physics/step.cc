@@ -113,13 +113,16 @@ void step(const BoatModel& m, const World& w, const Actuation& a, double dt, Boa
 
   hold_boom_in_sheet(s, sheet.rate_at(dt));  // inelastic stop at the sheet limit
 
-  if (!state_ok(s)) {
-    const Rng rng = s.rng;
-    s = start;
-    s.rng = rng;
-    s.diverged = true;
-    if (track) track->clear();
-  }
+  keep_or_flag(s, start, track);
+}
+
+void keep_or_flag(BoatState& s, const BoatState& start, SurfaceTrack* track) {
+  if (state_ok(s)) return;
+  const Rng rng = s.rng;
+  s = start;
+  s.rng = rng;
+  s.diverged = true;
+  if (track) track->clear();
 }
 
 }  // namespace brisa

@@ -31,4 +31,8 @@ void step(const BoatModel& m, const World& w, const Actuation& a, double dt, Boa
 /// True when the state is finite and inside the limits.
 bool state_ok(const BoatState& s, const DivergenceLimits& lim = {});
 
+/// The end of a step: if s left the limits, restores start (the RNG keeps
+/// its draws), flags s.diverged and clears the surface track.
+void keep_or_flag(BoatState& s, const BoatState& start, SurfaceTrack* track);
+
 }  // namespace brisa
