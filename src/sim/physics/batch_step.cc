@@ -301,14 +301,10 @@ LaneDeriv<T> evaluate(const BoatModel& m, const LaneCache<T>& c, const Lanes<T>&
     tau[4] -= m.mass_kg * rwv.y + wiw.y;
     tau[5] -= m.mass_kg * rwv.z + wiw.z;
   }
-  // -C_A(nu_r) nu_r: [a; b] = M_A nu_r, [w x a; v_r x a + w x b]
+  // -C_A(nu_r) nu_r: [a; b] = M_A nu_r (M_A diagonal), [w x a; v_r x a + w x b]
   if (m.added_mass_coriolis) {
     T ab[6];
-    for (int i = 0; i < 6; ++i) {
-      T sum = m.m_a(i, 0) * nur[0];
-      for (int q = 1; q < 6; ++q) sum = fm(m.m_a(i, q), nur[q], sum);
-      ab[i] = sum;
-    }
+    for (int i = 0; i < 6; ++i) ab[i] = m.m_a_diag[i] * nur[i];
     const V3<T> a{ab[0], ab[1], ab[2]}, b{ab[3], ab[4], ab[5]};
     const V3<T> wa = cross(w, a), va = cross(vr, a), wb = cross(w, b);
     tau[0] -= wa.x;

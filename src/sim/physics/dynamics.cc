@@ -6,6 +6,8 @@
 
 #include "core/rotation.h"
 #include "core/fast_trig.h"
+#include "core/lane_pow.h"
+#include "core/lane_sums.h"
 #include "sim/body_point.h"
 #include "sim/physics/foil.h"
 #include "sim/physics/hull.h"
@@ -25,8 +27,6 @@ inline Vec6 wrench(const Vec3& point, const Vec3& force) {
   t.tail<3>() = point.cross(force);
   return t;
 }
-
-inline double lane_sum(const Double4& v) { return (v[0] + v[1]) + (v[2] + v[3]); }
 
 // Foil lanes: sail, rudder, keel; the fourth carries the current.
 constexpr int kSail = 0, kCurrent = 3;  // lanes 1, 2: rudder, keel
@@ -56,10 +56,17 @@ void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, 
   const Angles an = angles(s);
   const Mat3 R = rotation(an);
   c.t0 = s.time_s;
+  // the wind profile (h / h_ref)^alpha (WindField::shear_factor) at the sail's
+  // centre and at the windage point, both in one lane_pow
   c.shear_h0 = std::max(point_height(s, R, sail_ce(m, an.cboom, an.sboom)), WindField::kMinHeight);
-  c.shear_f0 = w.wind.shear_factor(c.shear_h0);
-  c.shear_slope = c.shear_f0 * w.wind.shear_exponent / c.shear_h0;
-  c.windage_shear = w.wind.shear_factor(std::max(point_height(s, R, m.windage_point), WindField::kMinHeight));
+  const double h_windage = std::max(point_height(s, R, m.windage_point), WindField::kMinHeight);
+  const double alpha = w.wind.shear_exponent, inv_ref = 1.0 / w.wind.reference_height_m;
+  const Double4 shear = alpha == 0.0 ? Double4{1.0, 1.0, 1.0, 1.0}
+                                     : lane_pow(Double4{c.shear_h0 * inv_ref, h_windage * inv_ref, 1.0, 1.0},
+                                                lane_splat<Double4>(alpha));
+  c.shear_f0 = shear[0];
+  c.shear_slope = c.shear_f0 * alpha / c.shear_h0;
+  c.windage_shear = shear[1];
   const SinCos r = fast_sincos(s.rudder_rad);  // + = trailing edge to starboard
   c.foil_k = Double4{m.sail.half_rho_area, m.rudder.half_rho_area, m.keel.half_rho_area, 0.0};
   c.chord_x = Double4{0.0, 0.0, -1.0, 1.0};
@@ -210,15 +217,17 @@ inline __attribute__((always_inline)) void evaluate_forces(const BoatModel& m, c
     fry += fb * k.y;
     frz += fb * k.z;
   }
-  const Vec3 fr_sum(lane_sum(frx), lane_sum(fry), lane_sum(frz));
+  const Double4 strip_sums = lane_sums(f_sum, frx, fry, frz);
+  const double buoyancy = strip_sums[0];
+  const Vec3 fr_sum(strip_sums[1], strip_sums[2], strip_sums[3]);
   // gravity at the CG and buoyancy together: (m g - sum F_i) down_b, (m g r_g - sum F_i r_i) x down_b
   const double mg = m.mass_kg * m.gravity;
   Vec6 tau;
-  tau.head<3>() = (mg - lane_sum(f_sum)) * down_b;
+  tau.head<3>() = (mg - buoyancy) * down_b;
   tau.tail<3>() = (mg * m.r_g - fr_sum).cross(down_b);
   if constexpr (kTerms) {
     d->tau.gravity = wrench(m.r_g, mg * down_b);
-    d->tau.buoyancy.head<3>() = -lane_sum(f_sum) * down_b;
+    d->tau.buoyancy.head<3>() = -buoyancy * down_b;
     d->tau.buoyancy.tail<3>() = -fr_sum.cross(down_b);
     d->wave_elevation_m = lane_sum(zeta_sum) / m.n_strips;
   }
@@ -257,8 +266,9 @@ inline __attribute__((always_inline)) void evaluate_forces(const BoatModel& m, c
   const FoilCoefficients* const coeffs[4] = {&m.sail.coeffs, &m.rudder.coeffs, &m.keel.coeffs, &m.keel.coeffs};
   const FoilLanes f = foil_forces(coeffs, c.foil_k, chord_x, chord_y, flow_x, flow_y);
   // foil moments r_cp x F with F in the x-y plane
-  const Vec3 foil_force(lane_sum(f.fx), lane_sum(f.fy), 0.0);
-  const Vec3 foil_moment(lane_sum(-pz * f.fy), lane_sum(pz * f.fx), lane_sum(px * f.fy - py * f.fx));
+  const Double4 foil_sums = lane_sums(f.fx, f.fy, -pz * f.fy, pz * f.fx);
+  const Vec3 foil_force(foil_sums[0], foil_sums[1], 0.0);
+  const Vec3 foil_moment(foil_sums[2], foil_sums[3], lane_sum(px * f.fy - py * f.fx));
   tau.head<3>() += foil_force;
   tau.tail<3>() += foil_moment;
 

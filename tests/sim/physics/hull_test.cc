@@ -63,5 +63,22 @@ TEST(Hull, MunkMomentOfSwayAddedMass) {
   EXPECT_NEAR(added_mass_coriolis(eboat(), nu)[5], (124.0 - 0.0) * 2.0 * 0.5, 1e-12);
 }
 
+TEST(Hull, AddedMassCoriolisIsTheDenseFormulaOfTheDiagonalMatrix) {
+  // added_mass_coriolis takes M_A as its diagonal: M_A must be diagonal and
+  // the term equal to [w x a; v x a + w x b] with [a; b] = M_A nu (dense)
+  const BoatModel& m = eboat();
+  EXPECT_EQ(m.m_a, Mat6(m.m_a_diag.asDiagonal()));
+  Rng r(11);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Vec6 nu = random_nu(r);
+    const Vec6 ab = m.m_a * nu;
+    const Vec3 a = ab.head<3>(), b = ab.tail<3>(), v = nu.head<3>(), w = nu.tail<3>();
+    Vec6 dense;
+    dense.head<3>() = w.cross(a);
+    dense.tail<3>() = v.cross(a) + w.cross(b);
+    EXPECT_TRUE(added_mass_coriolis(m, nu).isApprox(dense, 1e-14)) << trial;
+  }
+}
+
 }  // namespace
 }  // namespace brisa
