@@ -25,7 +25,8 @@ class Algorithm {
   /// Env steps taken so far (summed over envs, as in SB3's num_timesteps).
   virtual long timesteps() const = 0;
   /// One round (PPO: a rollout and its update; SAC: a block of steps with
-  /// their updates), never past total_steps. Stats go to progress.csv.
+  /// their updates). SAC stops at total_steps; PPO completes its last rollout,
+  /// as SB3 does (5 x 10^5 steps of 2048 become 501,760). Stats go to progress.csv.
   virtual Stats iterate(long total_steps) = 0;
   /// Before the first iterate: behaviour cloning of `teacher` (PPO only;
   /// docs/training.md). Its env steps count in timesteps().

@@ -63,10 +63,13 @@ class Ppo final : public Algorithm {
   long timesteps() const override { return timesteps_; }
 
   Stats iterate(long total_steps) override {
-    const double progress_left = 1.0 - static_cast<double>(timesteps_) / static_cast<double>(std::max(1L, total_steps));
+    collect_rollout();
+    // the schedule at the progress after the rollout (as SB3's learn()), held at
+    // 0 when the last rollout runs past total_steps
+    const double progress_left =
+        std::max(0.0, 1.0 - static_cast<double>(timesteps_) / static_cast<double>(std::max(1L, total_steps)));
     const double frac = c_.linear_schedule ? progress_left : 1.0;
     for (auto& g : opt_->param_groups()) static_cast<torch::optim::AdamOptions&>(g.options()).lr(c_.learning_rate * frac);
-    collect_rollout();
     return update(c_.clip_range * frac);
   }
 

@@ -70,10 +70,31 @@ TEST(AgentYaml, TheDiscountPresetsArePaperSettingsWithAnotherGamma) {
     EXPECT_DOUBLE_EQ(c.ppo.gamma, gamma) << name;
     std::map<std::string, std::string> keys = flatten(c);
     keys.erase("ppo.gamma");
-    for (const auto& [k, v] : paper)
-      if (k != "ppo.gamma") EXPECT_EQ(keys[k], v) << name << ": " << k;  // every other key as ppo_paper
+    for (const auto& [k, v] : paper) {
+      if (k == "ppo.gamma") continue;
+      EXPECT_EQ(keys[k], v) << name << ": " << k;  // every other key as ppo_paper
+    }
     EXPECT_EQ(keys.size(), paper.size() - 1) << name;
   }
+}
+
+TEST(AgentYaml, ThePaperPresetIsTheDefaultsButItsNetsAndEntropyCoefficient) {
+  // paper §5.2.2: SB3 defaults except 2 x 32 ReLU actor and critic, ent_coef 0.001;
+  // the built-in defaults are SB3's (config.h)
+  const AgentConfig paper = load_agent_config("ppo_paper");
+  EXPECT_EQ(paper.net.pi, (std::vector<double>{32, 32}));
+  EXPECT_EQ(paper.net.critic, (std::vector<double>{32, 32}));
+  EXPECT_EQ(paper.net.activation, "relu");
+  EXPECT_DOUBLE_EQ(paper.ppo.ent_coef, 0.001);
+  AgentConfig defaults;
+  defaults.algo = "ppo";
+  std::map<std::string, std::string> keys = flatten(paper);
+  const std::map<std::string, std::string> base = flatten(defaults);
+  ASSERT_EQ(keys.size(), base.size());
+  std::vector<std::string> differ;
+  for (const auto& [k, v] : base)
+    if (keys[k] != v) differ.push_back(k);
+  EXPECT_EQ(differ, (std::vector<std::string>{"net.activation", "net.critic", "net.pi", "ppo.ent_coef"}));
 }
 
 TEST(AgentYaml, ErrorsNameTheLineKeyAndRule) {
