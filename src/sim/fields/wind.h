@@ -4,8 +4,10 @@
 // over the open sea).
 #pragma once
 
+#include <array>
 #include <cmath>
 
+#include "core/lane_pow.h"
 #include "core/types.h"
 
 namespace brisa {
@@ -35,6 +37,16 @@ struct WindField {
     if (shear_exponent == 0.0) return 1.0;
     const double h = height_m > kMinHeight ? height_m : kMinHeight;
     return std::pow(h / reference_height_m, shear_exponent);
+  }
+
+  /// shear_factor at two heights at once, as the physics step takes it
+  /// (lane_pow: within 1e-15 of std::pow, the same bits in every step).
+  std::array<double, 2> shear_factors(double h1_m, double h2_m) const {
+    if (shear_exponent == 0.0) return {1.0, 1.0};
+    const double inv_ref = 1.0 / reference_height_m;
+    const double a = h1_m > kMinHeight ? h1_m : kMinHeight, b = h2_m > kMinHeight ? h2_m : kMinHeight;
+    const Double4 f = lane_pow(Double4{a * inv_ref, b * inv_ref, 1.0, 1.0}, lane_splat<Double4>(shear_exponent));
+    return {f[0], f[1]};
   }
 
   /// True wind at a height above the surface (NED) [m/s].

@@ -129,7 +129,6 @@ BoatModel compile_boat_model(const BoatParams& p, const std::string& file) {
   m.m_rb.bottomRightCorner<3, 3>() = inertia_o;
   m.m_a.setZero();
   for (int i = 0; i < 6; ++i) m.m_a(i, i) = p.hull.added_mass[static_cast<std::size_t>(i)];
-  m.m_a_diag = m.m_a.diagonal();
   m.m_inv = (m.m_rb + m.m_a).inverse();
 
   for (int i = 0; i < 6; ++i) {

@@ -68,7 +68,6 @@ struct BoatModel {
   Mat3 inertia_o = Mat3::Zero();  ///< inertia about the body origin, body axes [kg m^2]
   Mat6 m_rb = Mat6::Zero();    ///< rigid-body mass matrix M_RB
   Mat6 m_a = Mat6::Zero();     ///< added mass M_A (diagonal: a boat file gives its six terms)
-  Vec6 m_a_diag = Vec6::Zero();  ///< the diagonal of M_A
   Mat6 m_inv = Mat6::Zero();   ///< (M_RB + M_A)^-1
 
   // hull damping (positive coefficients)

@@ -128,7 +128,7 @@ void prepare_lanes(const BoatModel& m, std::span<const BatchBoat> boats, const i
   lc.shear_h0 = h0;
   T f0, fw;
   if constexpr (kOneBoat<T>) {
-    const Double4 f = lane_pow(Double4{h0 * inv_ref, hw * inv_ref, 1.0, 1.0}, lane_splat<Double4>(alpha));
+    const auto f = boats[src[0]].world->wind.shear_factors(h0, hw);
     f0 = f[0], fw = f[1];
   } else {
     f0 = lane_pow(h0 * inv_ref, alpha), fw = lane_pow(hw * inv_ref, alpha);
@@ -304,7 +304,7 @@ LaneDeriv<T> evaluate(const BoatModel& m, const LaneCache<T>& c, const Lanes<T>&
   // -C_A(nu_r) nu_r: [a; b] = M_A nu_r (M_A diagonal), [w x a; v_r x a + w x b]
   if (m.added_mass_coriolis) {
     T ab[6];
-    for (int i = 0; i < 6; ++i) ab[i] = m.m_a_diag[i] * nur[i];
+    for (int i = 0; i < 6; ++i) ab[i] = m.m_a(i, i) * nur[i];
     const V3<T> a{ab[0], ab[1], ab[2]}, b{ab[3], ab[4], ab[5]};
     const V3<T> wa = cross(w, a), va = cross(vr, a), wb = cross(w, b);
     tau[0] -= wa.x;

@@ -6,7 +6,6 @@
 
 #include "core/rotation.h"
 #include "core/fast_trig.h"
-#include "core/lane_pow.h"
 #include "core/lane_sums.h"
 #include "sim/body_point.h"
 #include "sim/physics/foil.h"
@@ -56,16 +55,11 @@ void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, 
   const Angles an = angles(s);
   const Mat3 R = rotation(an);
   c.t0 = s.time_s;
-  // the wind profile (h / h_ref)^alpha (WindField::shear_factor) at the sail's
-  // centre and at the windage point, both in one lane_pow
+  // the wind profile at the sail's centre and at the windage point
   c.shear_h0 = std::max(point_height(s, R, sail_ce(m, an.cboom, an.sboom)), WindField::kMinHeight);
-  const double h_windage = std::max(point_height(s, R, m.windage_point), WindField::kMinHeight);
-  const double alpha = w.wind.shear_exponent, inv_ref = 1.0 / w.wind.reference_height_m;
-  const Double4 shear = alpha == 0.0 ? Double4{1.0, 1.0, 1.0, 1.0}
-                                     : lane_pow(Double4{c.shear_h0 * inv_ref, h_windage * inv_ref, 1.0, 1.0},
-                                                lane_splat<Double4>(alpha));
+  const auto shear = w.wind.shear_factors(c.shear_h0, point_height(s, R, m.windage_point));
   c.shear_f0 = shear[0];
-  c.shear_slope = c.shear_f0 * alpha / c.shear_h0;
+  c.shear_slope = c.shear_f0 * w.wind.shear_exponent / c.shear_h0;
   c.windage_shear = shear[1];
   const SinCos r = fast_sincos(s.rudder_rad);  // + = trailing edge to starboard
   c.foil_k = Double4{m.sail.half_rho_area, m.rudder.half_rho_area, m.keel.half_rho_area, 0.0};

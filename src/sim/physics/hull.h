@@ -29,9 +29,9 @@ namespace brisa {
 
 /// C_A(nu_r) nu_r for a symmetric added-mass matrix (Fossen 2021, Ch. 6):
 /// with [a; b] = M_A nu_r:  [w_r x a;  v_r x a + w_r x b]. M_A is diagonal
-/// (BoatModel::m_a_diag), so M_A nu_r is six products.
+/// (BoatModel::m_a), so M_A nu_r is six products.
 [[gnu::always_inline]] inline Vec6 added_mass_coriolis(const BoatModel& m, const Vec6& nu_r) {
-  const Vec6 ab = m.m_a_diag.cwiseProduct(nu_r);
+  const Vec6 ab = m.m_a.diagonal().cwiseProduct(nu_r);
   const Vec3 a = ab.head<3>(), b = ab.tail<3>();
   const Vec3 v = nu_r.head<3>(), w = nu_r.tail<3>();
   Vec6 c;

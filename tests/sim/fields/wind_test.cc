@@ -25,6 +25,17 @@ TEST(WindField, PowerLawShear) {
   EXPECT_EQ(w.shear_factor(0.5), 1.0);
 }
 
+TEST(WindField, ShearFactorsAreShearFactorAtBothHeights) {
+  WindField w;
+  for (const double h : {-1.0, 0.05, 0.3, 1.9, 2.7, 10.0, 25.0}) {
+    const auto f = w.shear_factors(h, 1.3 * h + 0.2);
+    EXPECT_NEAR(f[0], w.shear_factor(h), 1e-15 * w.shear_factor(h)) << h;  // the floor included
+    EXPECT_NEAR(f[1], w.shear_factor(1.3 * h + 0.2), 1e-15 * w.shear_factor(1.3 * h + 0.2)) << h;
+  }
+  w.shear_exponent = 0.0;
+  EXPECT_EQ(w.shear_factors(0.5, 3.0), (std::array<double, 2>{1.0, 1.0}));
+}
+
 TEST(CurrentField, ToEastCarriesAFloatingBoatEast) {
   World w;
   w.current.set_to(0.5, deg2rad(90.0));  // oceanographic: goes TO the east

@@ -67,7 +67,7 @@ TEST(Hull, AddedMassCoriolisIsTheDenseFormulaOfTheDiagonalMatrix) {
   // added_mass_coriolis takes M_A as its diagonal: M_A must be diagonal and
   // the term equal to [w x a; v x a + w x b] with [a; b] = M_A nu (dense)
   const BoatModel& m = eboat();
-  EXPECT_EQ(m.m_a, Mat6(m.m_a_diag.asDiagonal()));
+  EXPECT_EQ(m.m_a, Mat6(m.m_a.diagonal().asDiagonal()));
   Rng r(11);
   for (int trial = 0; trial < 20; ++trial) {
     const Vec6 nu = random_nu(r);
