@@ -27,6 +27,16 @@ for name in ("pid", "ppo"):
     assert abs(sum(c["time_by_point_of_sail_s"].values()) - c["total_time_s"]) < 0.05
 PY
 
+# mission.json names the scenario relative to the working directory when it
+# lies under it (a record that moves with the checkout), else as given.
+HERE="$PWD"
+mkdir -p "$TMP/cwd/sub" && cp "$TMP/two.yaml" "$TMP/cwd/sub/"
+cd "$TMP/cwd" && expect_rc 0 "$BRISA" mission sub/../sub/two.yaml --controllers pid --out r --leg-budget-s 5 --no-plots
+cd "$TMP/cwd/sub" && expect_rc 0 "$BRISA" mission "$TMP/two.yaml" --controllers pid --out r --leg-budget-s 5 --no-plots
+cd "$HERE"
+"$PY" -c 'import json, sys; a, b = (json.load(open(f))["scenario"] for f in sys.argv[1:3]); assert (a, b) == ("sub/two.yaml", sys.argv[3]), (a, b)' \
+  "$TMP/cwd/r/mission.json" "$TMP/cwd/sub/r/mission.json" "$TMP/two.yaml" || fail "scenario path in mission.json"
+
 # A leg budget too short for the first 100 m ends the mission there.
 expect_rc 0 "$BRISA" mission "$TMP/two.yaml" --controllers pid --out "$TMP/short" --leg-budget-s 20 --no-plots
 "$PY" -c 'import json, sys; c = json.load(open(sys.argv[1]))["controllers"]["pid"]; assert c["waypoints_reached"] == 0 and c["stop_reason"] == "leg budget" and abs(c["total_time_s"] - 20) < 2.01, c' "$TMP/short/mission.json" || fail "leg budget"

@@ -1,6 +1,7 @@
 #include "apps/cli/cli_common.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 namespace brisa::cli {
@@ -20,6 +21,17 @@ int report_input_error(const InputError& e) {
   for (const Diagnostic& d : e.diagnostics()) print_error(d.to_string());
   if (e.diagnostics().empty()) print_error(e.what());
   return kBadInput;
+}
+
+std::string record_path(const std::string& file) {
+  std::error_code ec;
+  const std::filesystem::path path = std::filesystem::weakly_canonical(file, ec);
+  if (ec) return file;
+  const std::filesystem::path cwd = std::filesystem::current_path(ec);
+  if (ec) return file;
+  const std::filesystem::path rel = path.lexically_relative(cwd);
+  if (rel.empty() || *rel.begin() == "..") return file;
+  return rel.generic_string();
 }
 
 std::string python_module_command(const std::string& module_args) {

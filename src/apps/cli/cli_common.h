@@ -27,6 +27,10 @@ int report_input_error(const InputError& e);
 /// (build/python, /usr/bin/python3); "" when the Python module was not built.
 std::string python_module_command(const std::string& module_args);
 
+/// `file` as a run record names it: relative to the working directory when
+/// it lies under it ("data/scenarios/x.yaml"), else as given.
+std::string record_path(const std::string& file);
+
 /// A subcommand's action, run after a successful parse; returns the exit code.
 using Action = std::function<int()>;
 

@@ -126,7 +126,7 @@ int run_mission_command(const MissionArgs& a) {
   std::filesystem::create_directories(dir);
   agents::MissionOptions opt;
   opt.leg_budget_s = a.leg_budget_s > 0 ? a.leg_budget_s : sc.waypoints.leg_budget_s > 0 ? sc.waypoints.leg_budget_s : 600.0;
-  Json j = {{"scenario", sc.file}, {"seed", sc.seed}, {"leg_budget_s", opt.leg_budget_s},
+  Json j = {{"scenario", record_path(sc.file)}, {"seed", sc.seed}, {"leg_budget_s", opt.leg_budget_s},
             {"waypoints_ne", sc.waypoints.points}, {"tolerance_m", sc.waypoints.tolerance_m},
             {"wind", {{"speed_mps", sc.wind.speed_mps}, {"from_deg", sc.wind.from_rad * 180.0 / 3.141592653589793}}},
             {"start_ne", {sc.start.north_m, sc.start.east_m}}};
