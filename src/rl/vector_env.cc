@@ -45,7 +45,7 @@ void VectorEnv::step(const float* actions, float* obs, float* rewards, std::uint
   if (!started_) throw std::logic_error("VectorEnv::step() before reset()");
   const std::size_t od = single_observation_space().dim(), ad = single_action_space().dim();
   for (std::size_t k = 0; k < ad * envs_.size(); ++k)
-    if (!std::isfinite(actions[k]))
+    if (!autoreset_[k / ad] && !std::isfinite(actions[k]))  // a resetting env's action is ignored
       throw std::invalid_argument("actions[" + std::to_string(k / ad) + "][" + std::to_string(k % ad) +
                                   "] = " + std::to_string(actions[k]) + ": must be finite, in [-1, 1]");
   pool_.parallel_for(num_envs(), [&](int begin, int end) {

@@ -130,5 +130,20 @@ TEST(VectorEnv, ANonFiniteActionIsRejectedBeforeAnyEnvMoves) {
   EXPECT_EQ(v.env(1).steps(), 0);
 }
 
+// The step that autoresets an env ignores its action (docs/tasks.md), so a
+// NaN there is not an error; the other envs' actions are still checked.
+TEST(VectorEnv, AResettingEnvsActionIsNotChecked) {
+  VectorEnv v(load_task_spec("Eboat63-v0", "{max_episode_steps: 1}"), 2, 1);
+  Buffers b(v);
+  v.reset(0, b.obs.data(), b.info.data());
+  b.step(v);  // both episodes end (truncated)
+  ASSERT_TRUE(b.trunc[0] && b.trunc[1]);
+  b.act[0] = std::nanf("");
+  b.step(v);  // resets both
+  EXPECT_EQ(b.info[0].episode_length, 0);
+  b.act[0] = std::nanf("");
+  EXPECT_THROW(b.step(v), std::invalid_argument);  // env 0 steps now
+}
+
 }  // namespace
 }  // namespace brisa::rl

@@ -120,15 +120,20 @@ void read_reset(YamlMap& m, TaskSpec& t) {
   m("wind_shear_exponent", t.wind_shear_exponent, Rule::range(0.0, 0.5));
 }
 
-// `weather:` (docs/tasks.md): samplers drawn at every reset.
+// `weather:` (docs/tasks.md): samplers drawn at every reset. Read over the
+// task's weather, so that an override changes only the keys it names (its
+// wind model and sea stay unless it names them).
 void read_weather(YamlMap& m, TaskWeather& w) {
+  const bool was_gusty = w.enabled && w.gusty;
   w.enabled = true;
-  const int model = read_choice(m, "wind_model", {"constant", "gusty"}, 0);
-  w.gusty = model == 1;
+  const int model = read_choice(m, "wind_model", {"constant", "gusty"}, -2);
+  if (model >= 0) w.gusty = model == 1;
   const double deg = deg2rad(1.0);
-  if (w.gusty) {  // defaults as the scenario's gusty model
-    w.gust_intensity.value = 0.15, w.gust_time_constant_s.value = 8.0;
-    w.shift_std_rad.value = deg2rad(10.0), w.shift_time_constant_s.value = 120.0;
+  if (w.gusty) {
+    if (!was_gusty) {  // defaults as the scenario's gusty model
+      w.gust_intensity.value = 0.15, w.gust_time_constant_s.value = 8.0;
+      w.shift_std_rad.value = deg2rad(10.0), w.shift_time_constant_s.value = 120.0;
+    }
     read_sampler(m, "gust_intensity", w.gust_intensity, 1.0, Rule::range(0.0, 1.0));
     read_sampler(m, "gust_time_constant_s", w.gust_time_constant_s, 1.0, Rule::positive());
     read_sampler(m, "gust_cell_m", w.gust_cell_m, 1.0, Rule::nonnegative());
@@ -140,7 +145,7 @@ void read_weather(YamlMap& m, TaskWeather& w) {
       if (m.take(k)) m.error(k, "used only with wind_model: gusty");
   }
   m.map("waves", [&](YamlMap& x) {
-    bool from_wind = false;
+    bool from_wind = w.sea == TaskWeather::Sea::from_wind;
     x("from_wind", from_wind);
     x("components", w.wave_components, Rule::range(1, 64));
     if (from_wind) {
@@ -151,8 +156,9 @@ void read_weather(YamlMap& m, TaskWeather& w) {
       return;
     }
     if (x.take("fetch_km")) x.error("fetch_km", "used only with from_wind: true");
+    const bool had_spectrum = w.sea == TaskWeather::Sea::explicit_spectrum;
     w.sea = TaskWeather::Sea::explicit_spectrum;
-    if (!x.has("significant_height_m") || !x.has("peak_period_s"))
+    if (!had_spectrum && (!x.has("significant_height_m") || !x.has("peak_period_s")))
       x.problem("give significant_height_m and peak_period_s, or from_wind: true");
     read_sampler(x, "significant_height_m", w.significant_height_m, 1.0, Rule::nonnegative());
     read_sampler(x, "peak_period_s", w.peak_period_s, 1.0, Rule::positive());
@@ -162,11 +168,13 @@ void read_weather(YamlMap& m, TaskWeather& w) {
   read_sampler(m, "current_to_deg", w.current_to_rad, deg, Rule::any());
 }
 
+// `obstacle:`, read over the task's (an override changes only the keys it names).
 void read_obstacle(YamlMap& m, TaskObstacle& o) {
+  const bool had_obstacle = o.enabled;
   o.enabled = true;
   m("length_m", o.length_m, Rule::positive());
   m("width_m", o.width_m, Rule::positive());
-  if (!m.has("ahead_m")) m.problem("missing key 'ahead_m'");
+  if (!had_obstacle && !m.has("ahead_m")) m.problem("missing key 'ahead_m'");
   read_sampler(m, "ahead_m", o.ahead_m, 1.0, Rule::any());
   read_sampler(m, "lateral_m", o.lateral_m, 1.0, Rule::any());
   m("empty_probability", o.empty_probability, Rule::range(0.0, 1.0));

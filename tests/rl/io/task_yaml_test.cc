@@ -106,6 +106,40 @@ TEST(TaskYaml, OverridesApplyOnTopOfTheFile) {
   }
 }
 
+// An override map changes the keys it names; the task's wind model, sea and
+// obstacle stay (a partial weather override once reset the wind to constant).
+TEST(TaskYaml, PartialOverridesKeepTheTasksWeatherAndObstacle) {
+  const auto base = load_task_spec("Eboat63-gusty-v0");
+  const auto t = load_task_spec("Eboat63-gusty-v0", "{weather: {current_speed_mps: 0.1, gust_intensity: 0.2}}");
+  EXPECT_TRUE(t->weather.gusty);
+  EXPECT_EQ(t->weather.gust_intensity.kind, Sampler::Kind::constant);
+  EXPECT_EQ(t->weather.gust_intensity.value, 0.2);
+  EXPECT_EQ(t->weather.gust_time_constant_s.kind, Sampler::Kind::uniform);  // the file's [4, 15]
+  EXPECT_EQ(t->weather.gust_time_constant_s.lo, base->weather.gust_time_constant_s.lo);
+  EXPECT_EQ(t->weather.shift_std_rad.hi, base->weather.shift_std_rad.hi);
+  EXPECT_EQ(t->weather.current_speed_mps.value, 0.1);
+  EXPECT_EQ(t->weather.sea, TaskWeather::Sea::from_wind);
+
+  const auto waves = load_task_spec("Eboat63-gusty-v0", "{weather: {waves: {components: 16}}}");
+  EXPECT_EQ(waves->weather.sea, TaskWeather::Sea::from_wind);
+  EXPECT_EQ(waves->weather.wave_components, 16);
+  EXPECT_EQ(waves->weather.fetch_m.hi, base->weather.fetch_m.hi);
+
+  const auto constant = load_task_spec("Eboat63-gusty-v0", "{weather: {wind_model: constant}}");
+  EXPECT_FALSE(constant->weather.gusty);
+
+  const auto fresh = load_task_spec("Eboat63-v0", "{weather: {wind_model: gusty}}");  // defaults as a scenario's
+  EXPECT_TRUE(fresh->weather.gusty);
+  EXPECT_EQ(fresh->weather.gust_intensity.value, 0.15);
+  EXPECT_THROW(load_task_spec("Eboat63-v0", "{weather: {waves: {components: 16}}}"), InputError);  // no sea to keep
+
+  const auto obstacle = load_task_spec("Eboat93-v0", "{obstacle: {empty_probability: 0.0}}");
+  EXPECT_TRUE(obstacle->obstacle.enabled);
+  EXPECT_EQ(obstacle->obstacle.empty_probability, 0.0);
+  EXPECT_EQ(obstacle->obstacle.ahead_m.lo, load_task_spec("Eboat93-v0")->obstacle.ahead_m.lo);
+  EXPECT_THROW(load_task_spec("Eboat63-v0", "{obstacle: {empty_probability: 0.0}}"), InputError);  // no ahead_m
+}
+
 TEST(TaskYaml, UnknownIdListsTheRegisteredOnes) {
   try {
     load_task_spec("Eboat99-v0");
