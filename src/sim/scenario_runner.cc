@@ -15,7 +15,8 @@ namespace brisa {
 
 std::int64_t step_index(double t_s, double dt_s) {
   const double k = std::ceil(t_s / dt_s - 1e-6);
-  return k > 0.0 ? static_cast<std::int64_t>(k) : 0;
+  if (!(k > 0.0)) return 0;
+  return k < static_cast<double>(kNeverStep) ? static_cast<std::int64_t>(k) : kNeverStep;
 }
 
 World make_world(const Scenario& s, double gravity_mps2) {

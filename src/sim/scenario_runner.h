@@ -20,7 +20,9 @@
 namespace brisa {
 
 /// First step k with k dt >= t (t >= 0), with a tolerance of 1e-6 step so
-/// that decimal times land where written (t = 0.3 at dt = 0.1 is step 3).
+/// that decimal times land where written (t = 0.3 at dt = 0.1 is step 3);
+/// kNeverStep for a time beyond it (a command at t_s 1e300 never comes).
+inline constexpr std::int64_t kNeverStep = std::int64_t{1} << 62;
 std::int64_t step_index(double t_s, double dt_s);
 
 /// Wind (speed at the reference height, shear), current and waves of s;

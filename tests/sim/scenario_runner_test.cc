@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -64,6 +65,17 @@ TEST(StepIndex, DecimalTimesLandWhereWritten) {
   EXPECT_EQ(step_index(30.0, 0.01), 3000);
   EXPECT_EQ(step_index(0.015, 0.01), 2);  // between steps: the next one
   EXPECT_EQ(step_index(120.0, 0.01), 12000);
+}
+
+// A time whose step would overflow the counter never comes (it used to wrap
+// to a negative step: a command at t_s 1e300 applied at 0, a log period of
+// 1e17 s hung the run).
+TEST(StepIndex, TimesBeyondTheCounterNeverCome) {
+  EXPECT_EQ(step_index(1e300, 0.01), kNeverStep);
+  EXPECT_EQ(step_index(1e17, 0.01), kNeverStep);
+  EXPECT_EQ(step_index(std::numeric_limits<double>::infinity(), 0.01), kNeverStep);
+  EXPECT_EQ(step_index(std::nan(""), 0.01), 0);
+  EXPECT_EQ(step_index(1e9, 1e-4), std::int64_t{10000000000000});
 }
 
 TEST(ScenarioRunner, LogScheduleFromTheStepCounter) {
@@ -456,6 +468,31 @@ TEST(TrajectoryCsv, HeaderAndNumberFormat) {
   std::string row;
   csv.append_row(TrajectorySample{}, StepData{}, row);
   EXPECT_EQ(std::count(row.begin(), row.end(), ','), std::count(h.begin(), h.end(), ','));
+}
+
+// The sensors' compass columns print as the state's do: in [0, 360), a value
+// that rounds to 360 as 0 (docs/cli.md; they used to print 360).
+TEST(TrajectoryCsv, SensorCompassColumnsNeverPrint360) {
+  const TrajectoryCsv csv(4, false);
+  TrajectorySample x;
+  x.sensors.imu.heading_rad = 2.0 * kPi - 1e-12;
+  x.sensors.gps.cog_rad = 2.0 * kPi - 1e-12;
+  std::string row;
+  csv.append_row(x, StepData{}, row);
+  const auto value = [&](const std::string& column) {
+    const auto& cols = csv.columns();
+    const auto k = static_cast<std::size_t>(std::find(cols.begin(), cols.end(), column) - cols.begin());
+    EXPECT_LT(k, cols.size()) << column;
+    std::size_t start = 0;
+    for (std::size_t i = 0; i < k; ++i) start = row.find(',', start) + 1;
+    return row.substr(start, row.find_first_of(",\n", start) - start);
+  };
+  EXPECT_EQ(value("imu_heading_deg"), "0");
+  EXPECT_EQ(value("gps_cog_deg"), "0");
+  x.sensors.imu.heading_rad = deg2rad(359.5);
+  row.clear();
+  csv.append_row(x, StepData{}, row);
+  EXPECT_EQ(value("imu_heading_deg"), "359.5");
 }
 
 }  // namespace

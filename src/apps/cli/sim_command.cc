@@ -124,7 +124,8 @@ Action add_sim_command(CLI::App& app) {
                     ->check(CLI::Validator(
                         [](std::string& v) {
                           double x = 0.0;
-                          return parse_double(v, x) == NumberText::ok && x > 0.0 ? "" : "must be a number > 0";
+                          return parse_double(v, x) == NumberText::ok && x > 0.0 && x <= kMaxDuration_s ? ""
+                                                                                   : "must be a number in (0, 1e9]";
                         },
                         ""))
                     ->type_name("S");

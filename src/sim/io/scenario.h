@@ -90,6 +90,9 @@ struct ScenarioOutput {
   bool scan = false;  ///< also write every full ray scan (brisa sim: DIR/scan.csv)
 };
 
+/// The longest duration_s a scenario (or brisa sim --duration) may ask for [s].
+inline constexpr double kMaxDuration_s = 1e9;
+
 /// derive_seed() stream of the wave phases: spectrum.seed = derive_seed(seed, kWaveSeedStream).
 inline constexpr std::uint64_t kWaveSeedStream = 1;
 /// derive_seed() stream of the weather's gusts and shifts.

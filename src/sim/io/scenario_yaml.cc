@@ -211,6 +211,7 @@ void read_motion(YamlMap& m, Motion& motion) {
 }
 
 void read_obstacle(YamlMap& m, std::vector<Obstacle>& out) {
+  const std::size_t problems_before = m.diagnostics().size();
   Obstacle o;
   const Words types = {"buoy", "box", "island"};
   const int type = read_choice(m, "type", types, -2);
@@ -240,8 +241,8 @@ void read_obstacle(YamlMap& m, std::vector<Obstacle>& out) {
     }
   }
   m.map("motion", [&](YamlMap& x) { read_motion(x, o.motion); });
-  const std::string problem = obstacle_problem(o);
-  if (m.diagnostics().empty() && !problem.empty()) m.problem(problem);
+  const std::string problem = obstacle_problem(o);  // only for an obstacle whose keys all read
+  if (m.diagnostics().size() == problems_before && !problem.empty()) m.problem(problem);
   out.push_back(std::move(o));
 }
 
@@ -290,11 +291,14 @@ void read_event(YamlMap& m, std::vector<WeatherEvent>& events) {
   WeatherEvent e;
   m.require("t_s", e.t_s, Rule::nonnegative());
   m.map("wind", [&](YamlMap& w) {
+    if (!w.has("speed_kn") && !w.has("speed_mps") && !w.has("from_deg"))
+      w.problem("an event's wind needs speed_kn, speed_mps and/or from_deg");
     e.wind_speed_mps = read_speed(w, false);
     double rad = 0.0;
     if (read_deg(w, "from_deg", rad)) e.wind_from_rad = rad;
   });
   m.map("current", [&](YamlMap& c) {
+    if (!c.has("speed_mps") && !c.has("to_deg")) c.problem("an event's current needs speed_mps and/or to_deg");
     double v = 0.0, rad = 0.0;
     if (c("speed_mps", v, Rule::nonnegative())) e.current_speed_mps = v;
     if (read_deg(c, "to_deg", rad)) e.current_to_rad = rad;
@@ -319,7 +323,8 @@ bool read_scenario(YamlMap& m, Scenario& s) {
     m.error("boat", "must not be empty");
     boat_ok = false;
   }
-  m.require("duration_s", s.duration_s, Rule::positive());
+  if (m.require("duration_s", s.duration_s, Rule::positive()) && s.duration_s > kMaxDuration_s)
+    m.error("duration_s", "must be <= 1e9 (about 32 years)");
   double dt = 0.0;
   if (m("dt_s", dt)) {
     if (dt > 0.0 && dt <= 0.1)

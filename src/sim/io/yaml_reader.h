@@ -31,6 +31,7 @@ class YamlDiagnostics {
   explicit YamlDiagnostics(std::string file) : file_(std::move(file)) {}
   const std::string& file() const { return file_; }
   bool empty() const { return list_.empty(); }
+  std::size_t size() const { return list_.size(); }
   void add(int line, std::string key, std::string value, std::string rule);
   void note_line(const std::string& path, int line) { lines_[path] = line; }
   /// Line of a key path, else of its closest recorded parent; 0 if none.

@@ -317,6 +317,33 @@ TEST_F(ScenarioYaml, BadObstaclesNameTheItem) {
   EXPECT_EQ(find_key(ds, "obstacles[2].polygon")->line, 6);
 }
 
+// A shape or path problem of an obstacle is reported with the file's other
+// problems (an earlier problem anywhere in the file used to hide it).
+TEST_F(ScenarioYaml, ObstacleShapeProblemsAreReportedWithTheOthers) {
+  const auto ds = errors(replaced(kMinimal, "duration_s: 10", "duration_s: -5") +
+                         "obstacles:\n"
+                         "  - {type: island, polygon: [[0, 0], [10, 10], [10, 0], [0, 10]]}\n"
+                         "  - {type: buoy, north_m: 50, east_m: 0, motion: {path_ne_m: [[0, 0], [0, 0]], speed_mps: 1}}\n");
+  ASSERT_EQ(ds.size(), 3u) << test::all_messages(ds);
+  EXPECT_EQ(ds[0].key, "duration_s");
+  EXPECT_EQ(ds[1].key, "obstacles[0]");
+  EXPECT_EQ(ds[2].key, "obstacles[1]");
+}
+
+// An event's wind or current map names at least one value (an empty one was
+// accepted, and its resolved file was not).
+TEST_F(ScenarioYaml, AnEventsWindOrCurrentIsNotEmpty) {
+  EXPECT_EQ(only_error(kMinimal + "events:\n  - {t_s: 1, wind: {}}\n").key, "events[0].wind");
+  EXPECT_EQ(only_error(kMinimal + "events:\n  - {t_s: 1, current: {}}\n").key, "events[0].current");
+  EXPECT_TRUE(errors(kMinimal + "events:\n  - {t_s: 1, wind: {from_deg: 90}, current: {to_deg: 0}}\n").empty());
+}
+
+TEST_F(ScenarioYaml, DurationIsAtMostABillionSeconds) {
+  EXPECT_EQ(only_error(replaced(kMinimal, "duration_s: 10", "duration_s: 1e300")).rule,
+            "must be <= 1e9 (about 32 years)");
+  EXPECT_EQ(parse(replaced(kMinimal, "duration_s: 10", "duration_s: 1e9")).duration_s, 1e9);
+}
+
 TEST_F(ScenarioYaml, MalformedYamlReportsTheParserLine) {
   const std::string text = "version: 1\nduration_s: 10\nwind: {speed_kn: 12, from_deg: 270\nseed: 1\n";
   const auto ds = errors(text);
