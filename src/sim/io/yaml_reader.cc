@@ -99,7 +99,10 @@ std::string written(const YAML::Node& n) {
   return s;
 }
 
-bool is_plain_scalar(const YAML::Node& n) { return n.IsScalar() && n.Tag() != "!"; }
+// Quoted ("!") and !!str-tagged scalars are strings, never numbers or booleans.
+bool is_plain_scalar(const YAML::Node& n) {
+  return n.IsScalar() && n.Tag() != "!" && n.Tag() != "tag:yaml.org,2002:str";
+}
 
 std::string rule_text(const Rule& r) {
   switch (r.kind) {

@@ -151,6 +151,9 @@ TEST_F(ScenarioYaml, WrongTypes) {
   };
   const Case cases[] = {
       {"duration_s: 120", "duration_s: long", "duration_s", "must be a number"},
+      {"duration_s: 120", "duration_s: \"120\"", "duration_s", "must be a number"},
+      {"duration_s: 120", "duration_s: !!str 120", "duration_s", "must be a number"},  // a tagged string
+      {"forces: true", "forces: !!str true", "output.forces", "must be true or false"},
       {"seed: 42", "seed: -1", "seed", "must be a non-negative integer (at most 18446744073709551615)"},
       {"seed: 42", "seed: 4.2", "seed", "must be a non-negative integer (at most 18446744073709551615)"},
       {"forces: true", "forces: 1", "output.forces", "must be true or false"},

@@ -32,6 +32,23 @@ TEST(ObstacleProblem, RejectsBadShapesPosesAndPaths) {
   EXPECT_NE(obstacle_problem(o), "");
 }
 
+// Obstacles reach at most kMaxWorldCoordinate_m north or east (two buoys at
+// +-1e308 made the grid's extent infinite: the run failed without file:line).
+TEST(ObstacleProblem, ShapesAndPathsStayWithinTheWorldsExtent) {
+  EXPECT_EQ(obstacle_problem(buoy(1e7, -1e7, 10.0)), "");
+  EXPECT_EQ(obstacle_problem(buoy(kMaxWorldCoordinate_m - 1.0, 0.0, 0.5)), "");
+  EXPECT_NE(obstacle_problem(buoy(kMaxWorldCoordinate_m - 0.25, 0.0, 0.5)), "");
+  EXPECT_NE(obstacle_problem(buoy(1e308, -1e308, 1e308)), "");
+  EXPECT_NE(obstacle_problem(buoy(0.0, 0.0, 2e9)), "");
+  EXPECT_NE(obstacle_problem({Box{1.5e9, 1.0}, {}, Fixed{}, ""}), "");
+  Obstacle o = buoy(1e300, 0);  // a path ignores the pose's position
+  o.motion = WaypointPath{{{0, 0}, {100, 0}}, 1.0, false};
+  EXPECT_EQ(obstacle_problem(o), "");
+  o.motion = WaypointPath{{{0, 0}, {2e9, 0}}, 1.0, false};
+  EXPECT_NE(obstacle_problem(o), "");
+  EXPECT_THROW(ObstacleSet({buoy(1e308, 0), buoy(-1e308, 0)}), std::invalid_argument);
+}
+
 TEST(ObstacleSet, ConstructorNamesTheBadObstacle) {
   Obstacle bad = buoy(0, 0, -2.0);
   bad.name = "red_3";
