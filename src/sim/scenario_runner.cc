@@ -133,15 +133,15 @@ bool ScenarioRunner::check_collisions() {
 // of the step's start state), with the boat's noise stream; the ray scanner
 // sees the scenario's obstacles (moving ones where they are at the state's
 // time) with its own noise stream from the scenario seed.
-void ScenarioRunner::update_sensors(const ScanSink& scans) {
+void ScenarioRunner::update_sensors(std::int64_t k, const ScanSink& scans) {
   const Vec2* target = nullptr;
   Vec2 wp;
   if (next_waypoint_ < scenario_.waypoints.points.size()) {
     wp = Vec2(scenario_.waypoints.points[next_waypoint_].first, scenario_.waypoints.points[next_waypoint_].second);
     target = &wp;
   }
-  sensors_.update(sim_.model(), sim_.world(), sim_.state(), sim_.data(), sim_.mutable_state().rng, target,
-                  &obstacles_);
+  sensors_.update_at(static_cast<double>(k) * scenario_.dt_s, sim_.model(), sim_.world(), sim_.state(), sim_.data(),
+                     sim_.mutable_state().rng, target, &obstacles_);
   if (scans && sensors_.scanned_this_step()) scans(sensors_.scanner().reading());
 }
 
@@ -173,7 +173,7 @@ const RunStats& ScenarioRunner::run(const RowSink& sink, const ScanSink& scans) 
   stats_.max_abs_roll_rad = std::abs(sim_.state().eta[3]);
   sensors_.reset(scenario_.seed);
   sim_.refresh_data();
-  update_sensors(scans);  // first samples at t = 0
+  update_sensors(0, scans);  // first samples at t = 0
   for (;; ++k) {
     apply_due(k);
     update_waypoints();
@@ -197,7 +197,7 @@ const RunStats& ScenarioRunner::run(const RowSink& sink, const ScanSink& scans) 
       stats_.diverged_at_s = static_cast<double>(k) * dt;
       break;
     }
-    update_sensors(scans);
+    update_sensors(k + 1, scans);
     stats_.distance_m += std::hypot(s.eta[0] - n0, s.eta[1] - e0);
     stats_.max_abs_roll_rad = std::max(stats_.max_abs_roll_rad, std::abs(s.eta[3]));
     if (check_collisions()) {  // the contact's row is the last one

@@ -97,7 +97,7 @@ class ScenarioRunner {
   void apply_due(std::int64_t k);
   void apply_controller(std::int64_t k);
   void update_waypoints();
-  void update_sensors(const ScanSink& scans);
+  void update_sensors(std::int64_t k, const ScanSink& scans);  ///< at step k (time k dt)
   double true_wind_from() const;
   TrajectorySample sample(std::int64_t k);
 

@@ -78,6 +78,23 @@ TEST(StepIndex, TimesBeyondTheCounterNeverCome) {
   EXPECT_EQ(step_index(1e9, 1e-4), std::int64_t{10000000000000});
 }
 
+// The sensors sample on the step grid k dt, not on the state's summed time:
+// that drifts by 1e-6 s after about 24 575 s at dt 0.01, and a GPS fix came a
+// step late from then on. A 1 Hz sensor has sampled 1 + t times at second t.
+TEST(ScenarioRunner, SensorClocksDoNotDriftInLongRuns) {
+  ASSERT_EQ(eboat().params.sensors.gps_rate_hz, 1.0);
+  ASSERT_EQ(eboat().params.sensors.speed_log_rate_hz, 1.0);
+  Scenario s = base_scenario(24600.0);
+  s.output.log_period_s = 1.0;
+  int late = 0;
+  ScenarioRunner r(s, eboat());
+  r.run([&](const TrajectorySample& x, const StepData&) {
+    const auto want = static_cast<std::uint64_t>(std::llround(x.t_s)) + 1;
+    late += x.sensors.gps.count != want || x.sensors.speed_log.count != want;
+  });
+  EXPECT_EQ(late, 0);
+}
+
 TEST(ScenarioRunner, LogScheduleFromTheStepCounter) {
   Scenario s = base_scenario(1.0);
   s.output.log_period_s = 0.1;

@@ -54,9 +54,8 @@ void SensorSuite::reset(std::uint64_t seed) {
   scan_rng_.reseed(derive_seed(seed, kScanNoiseStream));
 }
 
-void SensorSuite::update(const BoatModel& m, const World& w, const BoatState& s, const StepData& d,
-                         Rng& rng, const Vec2* waypoint_ne, const ObstacleSet* obstacles) {
-  const double t = s.time_s;
+void SensorSuite::update_at(double t, const BoatModel& m, const World& w, const BoatState& s, const StepData& d,
+                            Rng& rng, const Vec2* waypoint_ne, const ObstacleSet* obstacles) {
   SensorReadings& r = readings_;
   const bool wind = tick(wind_clock_, t, r.wind);
   const bool gps = tick(gps_clock_, t, r.gps);

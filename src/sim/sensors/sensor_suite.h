@@ -63,7 +63,14 @@ class SensorSuite {
   /// is what the ray scanner sees: null or empty -> nothing is cast and
   /// every ray reads max range.
   void update(const BoatModel& m, const World& w, const BoatState& s, const StepData& d, Rng& rng,
-              const Vec2* waypoint_ne, const ObstacleSet* obstacles = nullptr);
+              const Vec2* waypoint_ne, const ObstacleSet* obstacles = nullptr) {
+    update_at(s.time_s, m, w, s, d, rng, waypoint_ne, obstacles);
+  }
+  /// The same with the sample clocks at t_s: a run passes its step time k dt,
+  /// which does not drift as the state's summed time_s does (by 1e-6 s after
+  /// about 7 h at dt 0.01, when a sample would come a step late).
+  void update_at(double t_s, const BoatModel& m, const World& w, const BoatState& s, const StepData& d, Rng& rng,
+                 const Vec2* waypoint_ne, const ObstacleSet* obstacles = nullptr);
 
   const SensorReadings& readings() const { return readings_; }
   /// True when the sensor-array vector was sampled on the latest update().
