@@ -33,12 +33,16 @@ def _check_action(action, shape) -> np.ndarray:
         raise ValueError(f"action has shape {a.shape}, expected {shape} (float32 in [-1, 1])")
     if not np.all(np.isfinite(a)):
         raise ValueError(f"action {a.tolist()} has a non-finite value; expected finite values in [-1, 1]")
+    if a.dtype != np.float32:  # clipped as the core clips, before float32 could overflow
+        a = np.clip(a, -1.0, 1.0)
     return a.astype(np.float32, copy=False)
 
 
 def _seed_value(seed):
     if seed is None:
         return None
+    if isinstance(seed, bool) or int(seed) != seed:
+        raise ValueError(f"seed {seed!r}: expected a non-negative integer")
     seed = int(seed)
     if seed < 0:
         raise ValueError(f"seed {seed}: expected a non-negative integer")
@@ -86,12 +90,13 @@ class Env(_EnvBase):
             return None
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
+        core_seed = _seed_value(seed)  # checked before anything is seeded
         if HAVE_GYMNASIUM:  # pragma: no cover
             super().reset(seed=seed)
         elif seed is not None:
             self._np_random = np.random.default_rng(seed)
             self._np_random_seed = seed
-        return self._core.reset(_seed_value(seed), dict(options or {}))
+        return self._core.reset(core_seed, dict(options or {}))
 
     def step(self, action):
         a = _check_action(action, self.action_space.shape)
@@ -130,8 +135,11 @@ class VectorEnv(_VectorBase):
 
     def __init__(self, task_id: str = "Eboat63-v0", num_envs: int = 1, num_threads: int | None = None,
                  **overrides):
-        if num_envs < 1:
-            raise ValueError(f"num_envs {num_envs}: expected >= 1")
+        if isinstance(num_envs, bool) or int(num_envs) != num_envs or num_envs < 1:
+            raise ValueError(f"num_envs {num_envs!r}: expected an integer >= 1")
+        if num_threads is not None and (isinstance(num_threads, bool) or int(num_threads) != num_threads
+                                        or num_threads < 1):
+            raise ValueError(f"num_threads {num_threads!r}: expected an integer >= 1, or None (the default)")
         self._core = _brisa.VectorEnv(task_id, _overrides_text(overrides), int(num_envs),
                                       0 if num_threads is None else int(num_threads))
         self.task = self._core.task
@@ -154,6 +162,25 @@ class VectorEnv(_VectorBase):
                 pass
         self.render_mode = None
         self.closed = False
+        self._np_random = None
+        self._np_random_seed = None
+
+    # as gymnasium.vector.VectorEnv (only when it is not the base class)
+    if not HAVE_GYMNASIUM:
+        spec = None  # set by gymnasium.make_vec when registered
+
+        @property
+        def np_random(self) -> np.random.Generator:
+            if self._np_random is None:
+                self._np_random = np.random.default_rng()
+            return self._np_random
+
+        @property
+        def unwrapped(self):
+            return self
+
+        def render(self):
+            return None
 
     @staticmethod
     def _infos(raw: dict) -> dict:
@@ -163,10 +190,9 @@ class VectorEnv(_VectorBase):
         ret = raw.pop("episode_return")
         length = raw.pop("episode_length")
         infos = {}
-        full = np.ones_like(end)
         for key, value in raw.items():
             infos[key] = value
-            infos["_" + key] = full
+            infos["_" + key] = np.ones_like(end)  # one array per key: a caller may write into it
         infos["episode"] = {"r": np.where(end, ret, 0.0), "l": np.where(end, length, 0), "_r": end, "_l": end}
         infos["_episode"] = end
         return infos
@@ -174,7 +200,11 @@ class VectorEnv(_VectorBase):
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         if isinstance(seed, (list, tuple)):
             raise ValueError("seed: give one integer (env i gets seed + i) or None")
-        obs, raw = self._core.reset(_seed_value(seed), dict(options or {}))
+        core_seed = _seed_value(seed)
+        if seed is not None:  # np_random as gymnasium.vector.VectorEnv.reset(seed) seeds it
+            self._np_random = np.random.default_rng(seed)
+            self._np_random_seed = seed
+        obs, raw = self._core.reset(core_seed, dict(options or {}))
         return obs, self._infos(raw)
 
     def step(self, actions):

@@ -43,7 +43,11 @@ class _BuiltinBox:
         return x.astype(self.dtype)
 
     def contains(self, x) -> bool:
-        x = np.asarray(x)
+        if not isinstance(x, np.ndarray):  # as Gymnasium: a list or scalar in the box's dtype
+            try:
+                x = np.asarray(x, dtype=self.dtype)
+            except (ValueError, TypeError):
+                return False
         return (
             x.shape == self.shape
             and np.can_cast(x.dtype, self.dtype)

@@ -204,3 +204,31 @@ def test_reset_options_obstacles_and_full_scans():
     with pytest.raises(ValueError, match="not one of"):
         env.reset(seed=0, options={"obstacles": [{"type": "rock"}]})
     assert brisa.Env("Eboat63-v0").scan() is None
+
+
+def test_box_contains_a_list_as_gymnasium_does(env63):
+    # a list is taken in the box's dtype (Gymnasium's Box.contains), not as float64
+    assert [0.0, 0.0, 0.0] in env63.action_space
+    assert env63.action_space.contains([0.5, -1.0, 1.0])
+    assert [0.0, 2.0, 0.0] not in env63.action_space
+    assert [0.0, 0.0] not in env63.action_space
+    assert ["a", "b", "c"] not in env63.action_space
+
+
+def test_a_huge_float64_action_is_clipped_as_documented():
+    a, b = brisa.make("Eboat63-v0"), brisa.make("Eboat63-v0")
+    a.reset(seed=3)
+    b.reset(seed=3)
+    out_a = a.step(np.array([1e39, -1e300, 0.5]))  # overflowed float32 to inf before
+    out_b = b.step(np.array([1.0, -1.0, 0.5], np.float32))
+    assert np.array_equal(out_a[0], out_b[0]) and out_a[1] == out_b[1]
+
+
+def test_a_bad_seed_raises_before_anything_is_seeded():
+    env = brisa.make("Eboat63-v0")
+    env.reset(seed=5)
+    state = env.np_random.bit_generator.state
+    for seed in (-1, True, 2.5):
+        with pytest.raises(ValueError, match="seed"):
+            env.reset(seed=seed)
+    assert env.np_random.bit_generator.state == state

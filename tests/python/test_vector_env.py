@@ -101,3 +101,25 @@ def test_bad_actions_raise_value_error():
         v.step(bad)
     with pytest.raises(ValueError, match="dtype"):
         v.step(np.zeros((2, 3), np.int32))
+
+
+def test_gymnasium_vector_attributes_and_seeded_np_random():
+    v = brisa.make_vec("Eboat63-v0", 2, num_threads=1)
+    assert v.unwrapped is v and v.render() is None and hasattr(v, "spec")
+    v.reset(seed=7)
+    x = v.np_random.random()
+    v.reset(seed=7)
+    assert v.np_random.random() == x
+
+
+def test_info_masks_are_separate_arrays():
+    v = brisa.make_vec("Eboat63-v0", 2, num_threads=1)
+    _, infos = v.reset(seed=0)
+    infos["_is_success"][0] = False
+    assert infos["_distance_m"].all() and infos["_collided"].all()
+
+
+@pytest.mark.parametrize("num_envs, num_threads", [(2.7, None), (0, None), (True, None), (2, -1), (2, 1.5)])
+def test_bad_sizes_raise_value_error(num_envs, num_threads):
+    with pytest.raises(ValueError, match="num_envs|num_threads"):
+        brisa.make_vec("Eboat63-v0", num_envs, num_threads=num_threads)
