@@ -17,8 +17,33 @@ if HAVE_GYMNASIUM:  # pragma: no cover - depends on the machine
     _EnvBase = _gym.Env
     _VectorBase = _gym.vector.VectorEnv
 else:
-    _EnvBase = object
-    _VectorBase = object
+
+    class _GymnasiumFallback:
+        """What gymnasium.Env and gymnasium.vector.VectorEnv give their
+        subclasses: np_random (seeded by reset(seed)), unwrapped, spec, render, close."""
+
+        spec = None  # set by gymnasium.make / make_vec when registered
+        _np_random = None
+        _np_random_seed = None
+
+        @property
+        def np_random(self) -> np.random.Generator:
+            if self._np_random is None:
+                self._np_random = np.random.default_rng()
+            return self._np_random
+
+        @property
+        def unwrapped(self):
+            return self
+
+        def render(self):
+            return None
+
+        def close(self, **kwargs):
+            pass
+
+    _EnvBase = _GymnasiumFallback
+    _VectorBase = _GymnasiumFallback
 
 
 def _overrides_text(overrides: dict) -> str:
@@ -68,26 +93,6 @@ class Env(_EnvBase):
                                 np.array(self._core.act_high, np.float32), dtype=np.float32)
         self._np_random = None
         self._np_random_seed = None
-
-    # np_random as in gymnasium.Env (only when it is not the base class)
-    if not HAVE_GYMNASIUM:
-        spec = None  # set by gymnasium.make when registered
-
-        @property
-        def np_random(self) -> np.random.Generator:
-            if self._np_random is None:
-                self._np_random = np.random.default_rng()
-            return self._np_random
-
-        @property
-        def unwrapped(self):
-            return self
-
-        def close(self):
-            pass
-
-        def render(self):
-            return None
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         core_seed = _seed_value(seed)  # checked before anything is seeded
@@ -164,23 +169,6 @@ class VectorEnv(_VectorBase):
         self.closed = False
         self._np_random = None
         self._np_random_seed = None
-
-    # as gymnasium.vector.VectorEnv (only when it is not the base class)
-    if not HAVE_GYMNASIUM:
-        spec = None  # set by gymnasium.make_vec when registered
-
-        @property
-        def np_random(self) -> np.random.Generator:
-            if self._np_random is None:
-                self._np_random = np.random.default_rng()
-            return self._np_random
-
-        @property
-        def unwrapped(self):
-            return self
-
-        def render(self):
-            return None
 
     @staticmethod
     def _infos(raw: dict) -> dict:
