@@ -23,13 +23,18 @@ inline double wrap_pi(double a) {
   return a <= -kPi ? a + kTwoPi : a;
 }
 
-/// Wraps an angle to [0, 2 pi) [rad].
+/// Wraps an angle to [0, 2 pi) [rad]; -0 gives +0, and a tiny negative angle
+/// (whose 2 pi + a rounds to 2 pi) gives 0.
 inline double wrap_2pi(double a) {
   a = std::fmod(a, kTwoPi);
-  return a < 0.0 ? a + kTwoPi : a;
+  if (a < 0.0) a += kTwoPi;
+  return a < kTwoPi ? a + 0.0 : 0.0;
 }
 
 /// Compass degrees [0, 360) from a heading in radians.
-inline double compass_deg(double rad) { return rad2deg(wrap_2pi(rad)); }
+inline double compass_deg(double rad) {
+  const double d = rad2deg(wrap_2pi(rad));
+  return d < 360.0 ? d : 0.0;
+}
 
 }  // namespace brisa

@@ -74,6 +74,10 @@ sys.exit(1 if bad else 0)
 PYEOF
 expect_rc 1 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 2 --episodes-csv "$TMP/no/such/dir/e.csv"
 expect_in "$ERR" "e.csv"
+expect_rc 1 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 2 --episodes-csv "$TMP"  # a directory
+expect_in "$ERR" "it is a directory"
+expect_rc 2 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 3 --seed 18446744073709551614  # S + 2 wraps
+expect_rc 0 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 3 --seed 18446744073709551613 --json
 expect_rc 3 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 2 --overrides '{physics_dt_s: -1}'
 expect_in "$ERR" "physics_dt_s"
 expect_rc 3 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 2 --overrides '{no_such_key: 1}'

@@ -42,6 +42,20 @@ sys.exit(0 if len(r) == 601 and statistics.pstdev(tws) > 0.2 and len(means) == 1
 PYEOF
 
 expect_rc 3 "$BRISA" weather "$TMP/nope.yaml"
+# A weather the core rejects is an input error here as in check and sim; NaN
+# is a bad option value; a failed write is exit 1 and leaves no file.
+printf 'version: 1\nduration_s: 5\nwind: {speed_kn: 1e160, from_deg: 0}\nwaves: {model: gerstner, from_wind: true}\n' >"$TMP/huge.yaml"
+for cmd in check weather; do expect_rc 3 "$BRISA" $cmd "$TMP/huge.yaml"; done
+expect_in "$ERR" "wind.speed_kn = 1e160: must be <= 100 m/s"
+expect_rc 2 "$BRISA" weather "$ROOT/data/scenarios/gusty_triangle.yaml" --duration nan
+expect_rc 2 "$BRISA" weather "$ROOT/data/scenarios/gusty_triangle.yaml" --period nan
+expect_rc 2 "$BRISA" bench --env-seconds nan
+if [ -w /dev/full ]; then expect_rc 1 "$BRISA" weather "$ROOT/data/scenarios/gusty_triangle.yaml" --duration 100 --out /dev/full; fi
+# Compass columns in [0, 360): a wind from due north prints 0.00, never -0.00 or 360.00.
+printf 'version: 1\nduration_s: 2\nwind: {speed_kn: 10, from_deg: 0}\n' >"$TMP/north.yaml"
+expect_rc 0 "$BRISA" weather "$TMP/north.yaml" --out "$TMP/north.csv"
+$PY -c 'import csv, sys; r = list(csv.DictReader(open(sys.argv[1]))); sys.exit(0 if all(x["twd_deg"] == "0.00" and x["mean_twd_deg"] == "0.00" for x in r) else 1)' "$TMP/north.csv" \
+  || fail "north wind's compass: $(head -3 "$TMP/north.csv")"
 for f in gusty_triangle guanabara_afternoon wind_record; do
   expect_rc 0 "$BRISA" sim "$ROOT/data/scenarios/$f.yaml" --duration 120 --out "$TMP/$f"
   expect_in "$TMP/$f/summary.json" '"diverged": false'

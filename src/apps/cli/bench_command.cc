@@ -187,7 +187,7 @@ Action add_bench_command(CLI::App& app) {
       ->check(CLI::Range(1L, 1000000000L))
       ->type_name("N");
   sub->add_option("--env-seconds", o->env_seconds, "Seconds per env figure (0: skip the env section)")
-      ->check(CLI::Range(0.0, 600.0))
+      ->check(number_in(0.0, 600.0))
       ->type_name("S");
   return [o] { return run_bench(*o); };
 }

@@ -18,8 +18,9 @@ int run_check(const std::string& path) {
   const Scenario s = load_scenario(path);
   const BoatModel model = load_boat(s.boat_file);
   try {
-    make_world(s, model.gravity);  // what the runner builds first
-    Weather(weather_spec(s), 0, model.gravity);
+    World world = make_world(s, model.gravity);  // what the runner builds first
+    Weather w(weather_spec(s), 0, model.gravity);
+    w.start(0.0, Vec2(s.start.north_m, s.start.east_m), world);  // builds the sea from the wind
   } catch (const std::invalid_argument& e) {
     print_error(s.file + ": " + e.what());
     return kBadInput;

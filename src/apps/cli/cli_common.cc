@@ -1,8 +1,12 @@
 #include "apps/cli/cli_common.h"
 
+#include <CLI/CLI.hpp>
+
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+
+#include "sim/io/number_text.h"
 
 namespace brisa::cli {
 
@@ -21,6 +25,18 @@ int report_input_error(const InputError& e) {
   for (const Diagnostic& d : e.diagnostics()) print_error(d.to_string());
   if (e.diagnostics().empty()) print_error(e.what());
   return kBadInput;
+}
+
+CLI::Validator number_in(double lo, double hi, bool lo_open) {
+  const std::string rule = "must be a number in " + std::string(lo_open ? "(" : "[") + format_number(lo) + ", " +
+                           format_number(hi) + "]";
+  return CLI::Validator(
+      [=](std::string& text) {
+        double x = 0.0;
+        const bool ok = parse_double(text, x) == NumberText::ok && (lo_open ? x > lo : x >= lo) && x <= hi;
+        return ok ? std::string() : rule;
+      },
+      "");
 }
 
 std::string record_path(const std::string& file) {

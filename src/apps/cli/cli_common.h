@@ -10,6 +10,7 @@
 
 namespace CLI {
 class App;
+class Validator;
 }
 
 namespace brisa::cli {
@@ -30,6 +31,10 @@ std::string python_module_command(const std::string& module_args);
 /// `file` as a run record names it: relative to the working directory when
 /// it lies under it ("data/scenarios/x.yaml"), else as given.
 std::string record_path(const std::string& file);
+
+/// A numeric option's check: a number in [lo, hi] ((lo, hi] when lo_open);
+/// NaN fails (CLI::Range lets it through).
+CLI::Validator number_in(double lo, double hi, bool lo_open = false);
 
 /// A subcommand's action, run after a successful parse; returns the exit code.
 using Action = std::function<int()>;

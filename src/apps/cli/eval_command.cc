@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -104,11 +105,19 @@ std::string episodes_csv_text(const agents::EvalResult& r) {
 int run_eval(const EvalCommandOptions& o) {
   std::uint64_t seed = 0;
   parse_uint64(o.seed_text, seed);  // validated by the option's check
+  if (seed > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(o.episodes - 1)) {
+    print_error("--seed " + o.seed_text + ": the episodes' seeds S + j run past 18446744073709551615 (they would wrap to 0)");
+    return kUsage;
+  }
   const auto task = rl::load_task_spec(o.env, o.overrides);  // InputError: exit 3
   const std::filesystem::path csv_path(o.episodes_csv);
   if (!o.episodes_csv.empty() && !csv_path.parent_path().empty() &&
       !std::filesystem::is_directory(csv_path.parent_path())) {  // fail before a long evaluation
     print_error("--episodes-csv " + o.episodes_csv + ": cannot write: no directory " + csv_path.parent_path().string());
+    return kRuntimeFailure;
+  }
+  if (!o.episodes_csv.empty() && std::filesystem::is_directory(csv_path)) {
+    print_error("--episodes-csv " + o.episodes_csv + ": cannot write: it is a directory");
     return kRuntimeFailure;
   }
   std::unique_ptr<agents::Policy> policy;

@@ -158,7 +158,7 @@ Action add_mission_command(CLI::App& app) {
   cmd->add_option("--controllers", a->controllers, "Comma list: pid, ppo, sac, policy:PATH[@TASK] (default pid,ppo,sac)");
   cmd->add_option("--out", a->out, "Output directory (default out/mission)");
   cmd->add_option("--seed", a->seed, "Scenario seed override")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--leg-budget-s", a->leg_budget_s, "Time allowed per waypoint [s] (default: the scenario's waypoints.leg_budget_s, else 600)")->check(CLI::PositiveNumber);
+  cmd->add_option("--leg-budget-s", a->leg_budget_s, "Time allowed per waypoint [s] (default: the scenario's waypoints.leg_budget_s, else 600)")->check(number_in(0.0, kMaxDuration_s, true));
   cmd->add_flag("--no-plots", a->no_plots, "Skip the figures and report (mission.json and CSVs only)");
   return [a] { return run_mission_command(*a); };
 }

@@ -26,25 +26,25 @@ struct WeatherArgs {
   double duration_s = -1.0, period_s = 1.0;
 };
 
-double from_deg(const Vec3& v) { return compass_deg(std::atan2(-v.y(), -v.x())); }
+// A compass direction as the CSV prints it (two decimals): in [0, 360), so
+// -0 and a value that rounds to 360.00 print as 0.
+double compass_2dp(double rad) {
+  const double d = compass_deg(rad);
+  return d >= 359.995 ? 0.0 : d + 0.0;
+}
 
-int run_weather(const WeatherArgs& a) {
-  const Scenario s = load_scenario(a.scenario);
-  const BoatModel model = load_boat(s.boat_file);
-  const double duration = a.duration_s >= 0.0 ? a.duration_s : s.duration_s;
-  if (!(a.period_s > 0.0)) {
-    print_error("--period must be > 0");
-    return kUsage;
-  }
+double from_deg(const Vec3& v) { return compass_2dp(std::atan2(-v.y(), -v.x())); }
+
+// The rows into f; std::invalid_argument when the scenario's weather is
+// rejected (at the start or by an event).
+void write_rows(const Scenario& s, const BoatModel& model, double duration, double period_s, std::FILE* f) {
   World world = make_world(s, model.gravity);
   Weather w(weather_spec(s), derive_seed(s.seed, kWeatherSeedStream), model.gravity);
   const Vec2 at(s.start.north_m, s.start.east_m);
   w.start(0.0, at, world);
-  std::FILE* f = a.out.empty() ? stdout : std::fopen(a.out.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write " + a.out);
   std::fprintf(f, "t_s,tws_mps,twd_deg,mean_tws_mps,mean_twd_deg,hs_m,tp_s,sea_from_deg,elevation_m,"
                   "current_mps,current_to_deg\n");
-  const std::int64_t n = step_index(duration, s.dt_s), every = std::max<std::int64_t>(1, step_index(a.period_s, s.dt_s));
+  const std::int64_t n = step_index(duration, s.dt_s), every = std::max<std::int64_t>(1, step_index(period_s, s.dt_s));
   WeatherEvents events(s.events, s.dt_s);
   for (std::int64_t k = 0; k <= n; ++k) {
     const double t = static_cast<double>(k) * s.dt_s;
@@ -55,13 +55,35 @@ int run_weather(const WeatherArgs& a) {
     const Vec3& v = world.wind.velocity_ref_n;
     const Vec3& c = world.current.velocity_n;
     std::fprintf(f, "%.2f,%.4f,%.2f,%.4f,%.2f,%.4f,%.3f,%.2f,%.4f,%.4f,%.2f\n", t, v.norm(),
-                 v.norm() > 0.0 ? from_deg(v) : compass_deg(now.mean_from_rad), now.mean_speed_mps,
-                 compass_deg(now.mean_from_rad), significant_height(world.waves), now.sea_tp_s,
-                 compass_deg(now.sea_from_rad), elevation(world.waves, at.x(), at.y(), t), c.norm(),
-                 compass_deg(std::atan2(c.y(), c.x())));
+                 v.norm() > 0.0 ? from_deg(v) : compass_2dp(now.mean_from_rad), now.mean_speed_mps,
+                 compass_2dp(now.mean_from_rad), significant_height(world.waves), now.sea_tp_s,
+                 compass_2dp(now.sea_from_rad), elevation(world.waves, at.x(), at.y(), t), c.norm(),
+                 compass_2dp(std::atan2(c.y(), c.x())));
   }
-  if (f != stdout) std::fclose(f);
-  return kOk;
+}
+
+int run_weather(const WeatherArgs& a) {
+  const Scenario s = load_scenario(a.scenario);
+  const BoatModel model = load_boat(s.boat_file);
+  const double duration = a.duration_s >= 0.0 ? a.duration_s : s.duration_s;
+  std::FILE* f = a.out.empty() ? stdout : std::fopen(a.out.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + a.out);
+  const std::string name = a.out.empty() ? "standard output" : a.out;
+  int rc = kOk;
+  try {
+    write_rows(s, model, duration, a.period_s, f);
+  } catch (const std::invalid_argument& e) {  // as brisa sim and brisa check: the input's fault
+    print_error(s.file + ": " + e.what());
+    rc = kBadInput;
+  }
+  const bool written = std::fflush(f) == 0 && !std::ferror(f);
+  const bool closed = f == stdout || std::fclose(f) == 0;
+  if (rc != kOk && !a.out.empty()) std::remove(a.out.c_str());  // no partial file
+  if (rc == kOk && !(written && closed)) {
+    if (!a.out.empty()) std::remove(a.out.c_str());
+    throw std::runtime_error("cannot write " + name);
+  }
+  return rc;
 }
 
 }  // namespace
@@ -71,8 +93,8 @@ Action add_weather_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("weather", "Print a scenario's weather at its start position as CSV (no boat)");
   sub->add_option("SCENARIO", a->scenario, "Scenario file (YAML)")->required()->type_name("FILE");
   sub->add_option("--duration", a->duration_s, "Seconds to sample, at most 30 days (default: the scenario's duration)")
-      ->check(CLI::Range(0.0, 2592000.0));
-  sub->add_option("--period", a->period_s, "Seconds between rows (default 1)")->check(CLI::Range(1e-3, 2592000.0));
+      ->check(number_in(0.0, 2592000.0));
+  sub->add_option("--period", a->period_s, "Seconds between rows (default 1)")->check(number_in(1e-3, 2592000.0));
   sub->add_option("--out", a->out, "CSV file (default: standard output)")->type_name("FILE");
   return [a] { return run_weather(*a); };
 }

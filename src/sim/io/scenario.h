@@ -90,6 +90,12 @@ struct ScenarioOutput {
   bool scan = false;  ///< also write every full ray scan (brisa sim: DIR/scan.csv)
 };
 
+/// The strongest mean wind a scenario or wind event may set [m/s] (about 194 kn,
+/// beyond any recorded gust), and the longest fetch [km] (a sea is fully developed
+/// long before): the sea built from them stays finite.
+inline constexpr double kMaxWindSpeed_mps = 100.0;
+inline constexpr double kMaxFetch_km = 1e5;
+
 /// The longest duration_s a scenario (or brisa sim --duration) may ask for [s].
 inline constexpr double kMaxDuration_s = 1e9;
 

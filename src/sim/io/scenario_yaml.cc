@@ -29,8 +29,13 @@ std::optional<double> read_speed(YamlMap& m, bool required) {
     return std::nullopt;
   }
   double v = 0.0;
-  if (mps && m("speed_mps", v, Rule::nonnegative())) return v;
-  if (kn && m("speed_kn", v, Rule::nonnegative())) return kn2mps(v);
+  const char* key = mps ? "speed_mps" : "speed_kn";
+  if ((mps || kn) && m(key, v, Rule::nonnegative())) {
+    const double speed_mps = mps ? v : kn2mps(v);
+    if (speed_mps <= kMaxWindSpeed_mps) return speed_mps;
+    m.error(key, "must be <= 100 m/s (194 kn)");
+    return std::nullopt;
+  }
   if (!mps && !kn && required) m.problem("give exactly one of speed_mps, speed_kn");
   return std::nullopt;
 }
@@ -125,7 +130,7 @@ void read_waves(YamlMap& m, ScenarioWaves& w) {
   WaveSpectrumParams& p = w.spectrum;
   if (w.from_wind) {
     double fetch_km = 0.0;
-    if (m("fetch_km", fetch_km, Rule::nonnegative())) w.fetch_m = 1000.0 * fetch_km;  // 0: fully developed
+    if (m("fetch_km", fetch_km, Rule::range(0.0, kMaxFetch_km))) w.fetch_m = 1000.0 * fetch_km;  // 0: fully developed
     m("response_time_s", w.response_time_s, Rule::positive());
     for (const char* k : {"significant_height_m", "peak_period_s", "from_deg", "spectrum"})
       if (m.take(k)) m.error(k, "set by the wind with waves.from_wind: true");

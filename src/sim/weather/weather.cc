@@ -137,6 +137,8 @@ void Weather::start(double t_s, const Vec2& boat_ne, World& w) {
 // Both samples anew from time t (start, runtime changes).
 void Weather::refill(double t_s, const Vec2& boat_ne) {
   const Sample a = sample(t_s, boat_ne), b = sample(t_s + kTickS, boat_ne);
+  tick_origin_s_ = t_s;
+  ticks_ = 0;
   tick_t_[0] = t_s;
   tick_t_[1] = t_s + kTickS;
   wind_[0] = WindField::velocity_from(a.speed, a.from);
@@ -160,7 +162,7 @@ void Weather::tick(double t_s, const Vec2& boat_ne, World& w) {
     tick_t_[0] = tick_t_[1];
     wind_[0] = wind_[1];
     set_now(next_);
-    tick_t_[1] = tick_t_[0] + kTickS;
+    tick_t_[1] = tick_origin_s_ + static_cast<double>(++ticks_ + 1) * kTickS;  // a product: no drift
     next_ = sample(tick_t_[1], boat_ne);
     wind_[1] = WindField::velocity_from(next_.speed, next_.from);
   }

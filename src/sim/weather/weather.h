@@ -80,7 +80,9 @@ struct WeatherNow {
 class Weather {
  public:
   static constexpr double kTickS = 0.1;  ///< wind sample period [s]
-  static constexpr double kTickSlackS = 1e-9;  ///< a step starting this close before a tick takes it [s]
+  /// A step starting this close before a tick takes it [s]: the summed step
+  /// time drifts from k dt by 1e-9 s after about 1 300 s at dt 0.01, by 1e-6 s after 24 500 s.
+  static constexpr double kTickSlackS = 1e-6;
 
   Weather() = default;  ///< constant calm, inactive
   /// Throws std::invalid_argument on invalid parameters.
@@ -137,6 +139,8 @@ class Weather {
   bool active_ = false;
   GustField gust_, shift_;
   double tick_t_[2] = {0.0, -1.0};  ///< times of the two samples in use (tick_t_[1] < 0: none)
+  double tick_origin_s_ = 0.0;      ///< tick n is at tick_origin_s_ + n kTickS
+  std::int64_t ticks_ = 0;          ///< ticks since the origin (tick_t_[0] is tick ticks_)
   Vec3 wind_[2] = {Vec3::Zero(), Vec3::Zero()};
   Sample next_;                     ///< the sample at tick_t_[1]
   Vec2 drift_ = Vec2::Zero();       ///< integral of the mean wind (gust cells drift with it) [m]

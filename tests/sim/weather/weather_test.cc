@@ -107,6 +107,25 @@ TEST(Weather, WindIsContinuousBetweenTicks) {
   EXPECT_LT(max_jump, 0.05);  // m/s per 0.01 s step; linear between 0.1 s samples
 }
 
+// Ticks come at the step that starts at their time over a long run, with the
+// step times summed as a simulator sums them (the tick times were sums too:
+// from about 5 100 s the tick came a step late).
+TEST(Weather, TicksStayOnTheStepGridInLongRuns) {
+  Weather w(gusty(6.0, 0.0), 1);
+  World world;
+  w.start(0.0, Vec2::Zero(), world);
+  double t = 0.0, prev = w.now().speed_mps;
+  int off_grid = 0;
+  for (std::int64_t k = 1; k <= 2000000; ++k) {  // 20 000 s
+    t += 0.01;
+    w.advance(t, Vec2::Zero(), world);
+    const bool ticked = w.now().speed_mps != prev;  // the gusts move it at every tick
+    off_grid += ticked != (k % 10 == 0);
+    prev = w.now().speed_mps;
+  }
+  EXPECT_EQ(off_grid, 0);
+}
+
 // The rate the physics step expands the wind with is the slope of the wind
 // between ticks: wind(t + h) = wind(t) + rate h inside a tick interval.
 TEST(Weather, WindRateIsTheSlopeBetweenTicks) {
