@@ -22,4 +22,8 @@ if $PY -c "import matplotlib" 2>/dev/null && [ -d "$(dirname "$BRISA")/../python
   expect_in "$TMP/v/report.md" "checks pass"
   expect_in "$TMP/v/report.md" "![polar](polar.png)"
 fi
+# --out naming a file is a usage error, found before the experiments run
+touch "$TMP/afile"
+expect_rc 2 "$BRISA" validate --quick --out "$TMP/afile"
+expect_in "$ERR" "exists and is not a directory"
 finish

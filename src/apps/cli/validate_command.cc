@@ -69,6 +69,12 @@ std::string draw_figures(const std::filesystem::path& dir) {
 }
 
 int run_validate(const ValidateOptions& o) {
+  const std::filesystem::path out = output_dir_path(o.out);
+  std::error_code ec;
+  if (std::filesystem::exists(out, ec) && !std::filesystem::is_directory(out, ec)) {  // before the experiments
+    print_error("--out " + out.string() + " exists and is not a directory");
+    return kUsage;
+  }
   const std::string boat_file = o.boat.empty() ? resolve_boat_path("eboat", "") : o.boat;
   const BoatModel boat = load_boat(boat_file);
   validation::Context ctx{&boat, (std::filesystem::path(brisa_data_dir()) / "validation").string(), o.quick};
