@@ -56,6 +56,10 @@ expect_rc 0 "$BRISA" mission "$TMP/ev2.yaml" --controllers pid --out "$TMP/ev2" 
 "$PY" -c 'import json, sys; a, b = (json.load(open(f))["controllers"]["pid"]["total_time_s"] for f in sys.argv[1:]); print(a, b); assert b > a + 10, (a, b)' "$TMP/ev/mission.json" "$TMP/ev2/mission.json" || fail "mission weather event"
 
 expect_rc 2 "$BRISA" mission "$TMP/two.yaml" --leg-budget-s 0
+expect_rc 2 "$BRISA" mission "$TMP/two.yaml" --leg-budget-s nan
+expect_rc 2 "$BRISA" mission "$TMP/two.yaml" --controllers pid,pid --no-plots --out "$TMP/dup"  # one entry each
+touch "$TMP/afile"
+expect_rc 2 "$BRISA" mission "$TMP/two.yaml" --controllers pid --no-plots --out "$TMP/afile"
 expect_rc 3 "$BRISA" mission "$TMP/two.yaml" --controllers dqn --no-plots --out "$TMP/c"
 expect_rc 3 "$BRISA" mission "$TMP/two.yaml" --controllers policy:/nonexistent.pt --no-plots --out "$TMP/c"
 expect_rc 3 "$BRISA" mission "$TMP/missing.yaml" --no-plots --out "$TMP/c"

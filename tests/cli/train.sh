@@ -68,4 +68,10 @@ expect_rc 2 "$BRISA" train --env Pendulum-v1 --algo sac --config ppo_paper --out
 expect_rc 3 "$BRISA" train --env NoSuch-v0 --algo ppo --out "$TMP/x"
 expect_rc 3 "$BRISA" train --env CartPole-v1 --config no_such_preset --out "$TMP/x"
 expect_rc 3 "$BRISA" train --resume "$TMP/nothing_here"
+# a bad env id or override writes nothing; --out naming a file is a usage error
+expect_rc 3 "$BRISA" train --env NoSuch-v0 --algo ppo --steps 256 --out "$TMP/none1"
+expect_rc 3 "$BRISA" train --env Eboat62-v0 --algo ppo --steps 256 --overrides '{physics_dt_s: -1}' --out "$TMP/none2"
+[ ! -e "$TMP/none1" ] && [ ! -e "$TMP/none2" ] || fail "a failed train left its --out directory"
+touch "$TMP/afile"
+expect_rc 2 "$BRISA" train --env CartPole-v1 --algo ppo --steps 256 --out "$TMP/afile"
 finish

@@ -121,8 +121,18 @@ int run_mission_command(const MissionArgs& a) {
     print_error("--controllers lists none");
     return kUsage;
   }
+  for (std::size_t i = 0; i < controllers.size(); ++i)
+    for (std::size_t k = 0; k < i; ++k)
+      if (controllers[i].name == controllers[k].name) {  // each names its entry in mission.json and its CSV
+        print_error("--controllers names '" + controllers[i].name + "' twice (policy files are named by their stem)");
+        return kUsage;
+      }
 
   const std::filesystem::path dir = output_dir_path(a.out);
+  if (std::error_code ec; std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec)) {
+    print_error("--out " + dir.string() + " exists and is not a directory");
+    return kUsage;
+  }
   std::filesystem::create_directories(dir);
   agents::MissionOptions opt;
   opt.leg_budget_s = a.leg_budget_s > 0 ? a.leg_budget_s : sc.waypoints.leg_budget_s > 0 ? sc.waypoints.leg_budget_s : 600.0;

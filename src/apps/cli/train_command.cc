@@ -18,6 +18,7 @@
 #include "apps/cli/machine_info.h"
 #include "apps/cli/output_dir.h"
 #include "core/error.h"
+#include "rl/registry.h"
 
 namespace brisa::cli {
 
@@ -108,6 +109,11 @@ int run_train(TrainArgs a, const CLI::App& cmd) {
   }
   if (a.out.empty()) a.out = "out/train/" + a.env + "_" + a.algo;
   const std::string out = output_dir_path(a.out).string();
+  if (std::error_code ec; std::filesystem::exists(out, ec) && !std::filesystem::is_directory(out, ec)) {
+    print_error("--out " + out + " exists and is not a directory");
+    return kUsage;
+  }
+  if (!agents::is_classic_env(a.env)) rl::load_task_spec(a.env, a.overrides);  // a bad id or override: exit 3, nothing written
 
   agents::TrainOptions o;
   o.env_id = a.env;
