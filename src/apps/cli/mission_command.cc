@@ -129,8 +129,8 @@ int run_mission_command(const MissionArgs& a) {
       }
 
   const std::filesystem::path dir = output_dir_path(a.out);
-  if (std::error_code ec; std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec)) {
-    print_error("--out " + dir.string() + " exists and is not a directory");
+  if (const std::string problem = not_a_directory_problem(dir); !problem.empty()) {
+    print_error(problem);
     return kUsage;
   }
   std::filesystem::create_directories(dir);

@@ -33,14 +33,19 @@ fs::path output_dir_path(const std::string& arg) {
   return s;
 }
 
+std::string not_a_directory_problem(const fs::path& dir) {
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(dir, ec);
+  return fs::exists(st) && !fs::is_directory(st) ? "--out " + dir.string() + " exists and is not a directory" : "";
+}
+
 std::string output_dir_problem(const fs::path& dir) {
   const std::string name = dir.filename().string();
   if (name.empty() || name == "." || name == ".." || dir == "/")
     return "--out '" + dir.string() + "' must name a directory to create or replace";
+  if (std::string p = not_a_directory_problem(dir); !p.empty()) return p;
   std::error_code ec;
-  const fs::file_status st = fs::symlink_status(dir, ec);
-  if (!fs::exists(st)) return "";
-  if (!fs::is_directory(st)) return "--out " + dir.string() + " exists and is not a directory";
+  if (!fs::exists(fs::symlink_status(dir, ec))) return "";
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
     if (std::find(kSimOutputFiles.begin(), kSimOutputFiles.end(), name) == kSimOutputFiles.end())

@@ -17,7 +17,11 @@ inline const std::vector<std::string> kSimOutputFiles = {"trajectory.csv", "summ
 /// The --out argument without trailing slashes ("out/demo/" -> "out/demo").
 std::filesystem::path output_dir_path(const std::string& arg);
 
-/// Why DIR cannot be used as an output directory ("" when it can).
+/// "--out DIR exists and is not a directory" when it is a file (or another
+/// non-directory), else "": the usage error of every command's --out.
+std::string not_a_directory_problem(const std::filesystem::path& dir);
+
+/// Why DIR cannot be used as `brisa sim`'s output directory ("" when it can).
 std::string output_dir_problem(const std::filesystem::path& dir);
 
 class StagedOutputDir {

@@ -121,13 +121,7 @@ Action add_sim_command(CLI::App& app) {
       ->required()
       ->type_name("DIR");
   o->duration = sub->add_option("--duration", o->duration_s, "Override duration_s [s]")
-                    ->check(CLI::Validator(
-                        [](std::string& v) {
-                          double x = 0.0;
-                          return parse_double(v, x) == NumberText::ok && x > 0.0 && x <= kMaxDuration_s ? ""
-                                                                                   : "must be a number in (0, 1e9]";
-                        },
-                        ""))
+                    ->check(number_in(0.0, kMaxDuration_s, true))
                     ->type_name("S");
   // Parsed by the file layer's rule (CLI11 would wrap "-1" around).
   o->seed_option = sub->add_option("--seed", o->seed_text, "Override the seed (0 .. 2^64-1)")

@@ -109,8 +109,8 @@ int run_train(TrainArgs a, const CLI::App& cmd) {
   }
   if (a.out.empty()) a.out = "out/train/" + a.env + "_" + a.algo;
   const std::string out = output_dir_path(a.out).string();
-  if (std::error_code ec; std::filesystem::exists(out, ec) && !std::filesystem::is_directory(out, ec)) {
-    print_error("--out " + out + " exists and is not a directory");
+  if (const std::string problem = not_a_directory_problem(out); !problem.empty()) {
+    print_error(problem);
     return kUsage;
   }
   if (!agents::is_classic_env(a.env)) rl::load_task_spec(a.env, a.overrides);  // a bad id or override: exit 3, nothing written

@@ -69,10 +69,8 @@ std::string draw_figures(const std::filesystem::path& dir) {
 }
 
 int run_validate(const ValidateOptions& o) {
-  const std::filesystem::path out = output_dir_path(o.out);
-  std::error_code ec;
-  if (std::filesystem::exists(out, ec) && !std::filesystem::is_directory(out, ec)) {  // before the experiments
-    print_error("--out " + out.string() + " exists and is not a directory");
+  if (const std::string problem = not_a_directory_problem(output_dir_path(o.out)); !problem.empty()) {
+    print_error(problem);  // before the experiments
     return kUsage;
   }
   const std::string boat_file = o.boat.empty() ? resolve_boat_path("eboat", "") : o.boat;

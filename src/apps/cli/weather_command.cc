@@ -78,11 +78,8 @@ int run_weather(const WeatherArgs& a) {
   }
   const bool written = std::fflush(f) == 0 && !std::ferror(f);
   const bool closed = f == stdout || std::fclose(f) == 0;
-  if (rc != kOk && !a.out.empty()) std::remove(a.out.c_str());  // no partial file
-  if (rc == kOk && !(written && closed)) {
-    if (!a.out.empty()) std::remove(a.out.c_str());
-    throw std::runtime_error("cannot write " + name);
-  }
+  if ((rc != kOk || !(written && closed)) && !a.out.empty()) std::remove(a.out.c_str());  // no partial file
+  if (rc == kOk && !(written && closed)) throw std::runtime_error("cannot write " + name);
   return rc;
 }
 

@@ -52,6 +52,17 @@ struct ShapeProblem {
   std::string operator()(const Polygon& p) const { return polygon_problem(p.vertices); }
 };
 
+// Distance of the shape's farthest point from its local origin [m].
+struct ShapeReach {
+  double operator()(const Circle& c) const { return c.radius_m; }
+  double operator()(const Box& b) const { return std::hypot(b.half_length_m, b.half_width_m); }
+  double operator()(const Polygon& p) const {
+    double r = 0.0;
+    for (const Vec2& v : p.vertices) r = std::max(r, v.norm());
+    return r;
+  }
+};
+
 struct MotionProblem {
   std::string operator()(const Fixed&) const { return {}; }
   std::string operator()(const ConstantVelocity& c) const {
@@ -99,23 +110,13 @@ std::string obstacle_problem(const Obstacle& o) {
   std::string p = std::visit(ShapeProblem{}, o.shape);
   if (p.empty()) p = std::visit(MotionProblem{}, o.motion);
   if (!p.empty()) return p;
-  // within the world's extent (the spatial grid spans all obstacles)
-  const double reach = std::visit(ObstacleReach{}, o.shape);
+  // within the world's extent (the spatial grid spans all obstacles); a path
+  // places the shape at its points, else the pose does
+  const double reach = std::visit(ShapeReach{}, o.shape);
   const auto beyond = [&](const Vec2& at) { return at.cwiseAbs().maxCoeff() + reach > kMaxWorldCoordinate_m; };
   const auto* path = std::get_if<WaypointPath>(&o.motion);
-  bool out = path ? false : beyond(o.pose.position());
-  if (path)
-    for (const Vec2& at : path->points) out = out || beyond(at);
-  if (out) return "extent: the shape reaches beyond 1e9 m of the origin in north or east";
-  return {};
-}
-
-double ObstacleReach::operator()(const Circle& c) const { return c.radius_m; }
-double ObstacleReach::operator()(const Box& b) const { return std::hypot(b.half_length_m, b.half_width_m); }
-double ObstacleReach::operator()(const Polygon& p) const {
-  double r = 0.0;
-  for (const Vec2& v : p.vertices) r = std::max(r, v.norm());
-  return r;
+  const bool out = path ? std::any_of(path->points.begin(), path->points.end(), beyond) : beyond(o.pose.position());
+  return out ? "extent: the shape reaches beyond 1e9 m of the origin in north or east" : "";
 }
 
 std::vector<double> path_lengths(const Motion& m) {

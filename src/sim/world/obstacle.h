@@ -67,13 +67,6 @@ struct Obstacle {
 /// origin [m] (far beyond any harbour; keeps the spatial grid's extent finite).
 inline constexpr double kMaxWorldCoordinate_m = 1e9;
 
-/// Distance of the shape's farthest point from its local origin [m].
-struct ObstacleReach {
-  double operator()(const Circle& c) const;
-  double operator()(const Box& b) const;
-  double operator()(const Polygon& p) const;
-};
-
 /// Empty when the obstacle is usable, else the first problem found, e.g.
 /// "shape: circle radius_m = -1: must be finite and > 0"; a shape or
 /// path reaching beyond kMaxWorldCoordinate_m is a problem.
