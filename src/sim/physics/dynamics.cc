@@ -46,6 +46,26 @@ inline Angles angles(const BoatState& s) {
   return {t.cos[0], t.sin[0], t.cos[1], t.sin[1], t.cos[2], t.sin[2], t.cos[3], t.sin[3]};
 }
 
+// The same at a stage of the step: sin/cos(a0 + d) = sin a0 cos d + cos a0
+// sin d, ... from the step start's (StepCache::sin0, cos0), with Taylor
+// polynomials of d to |d| <= 0.1 rad (truncation < 3e-19 for sin, 3e-17 for
+// cos); a larger change takes fast_sincos.
+inline Angles near_angles(const BoatState& s, const StepCache& c) {
+  const Double4 d = Double4{s.eta[3], s.eta[4], s.eta[5], s.boom_rad} - c.angle0;
+  const Double4 ad = d < 0.0 ? -d : d;
+  if (ad[0] > 0.1 || ad[1] > 0.1 || ad[2] > 0.1 || ad[3] > 0.1) return angles(s);
+  const Double4 z = d * d;
+  const Double4 z2 = z * z;
+  // sin d = d - d^3/3! + ... + d^9/9!, cos d = 1 - d^2/2! + ... + d^8/8!
+  constexpr double s1 = -1.0 / 6, s2 = 1.0 / 120, s3 = -1.0 / 5040, s4 = 1.0 / 362880;
+  constexpr double c2 = 1.0 / 24, c3 = -1.0 / 720, c4 = 1.0 / 40320;
+  const Double4 sd = d + (d * z) * ((s1 + s2 * z) + z2 * (s3 + s4 * z));
+  const Double4 cd = (1.0 - 0.5 * z) + z2 * ((c2 + c3 * z) + c4 * z2);
+  const Double4 sn = c.sin0 * cd + c.cos0 * sd;
+  const Double4 cs = c.cos0 * cd - c.sin0 * sd;
+  return {cs[0], sn[0], cs[1], sn[1], cs[2], sn[2], cs[3], sn[3]};
+}
+
 inline Mat3 rotation(const Angles& a) { return rzyx_from(a.cphi, a.sphi, a.cth, a.sth, a.cpsi, a.spsi); }
 
 }  // namespace
@@ -55,6 +75,9 @@ void prepare_step_cache(const BoatModel& m, const World& w, const BoatState& s, 
   const Angles an = angles(s);
   const Mat3 R = rotation(an);
   c.t0 = s.time_s;
+  c.angle0 = Double4{s.eta[3], s.eta[4], s.eta[5], s.boom_rad};
+  c.sin0 = Double4{an.sphi, an.sth, an.spsi, an.sboom};
+  c.cos0 = Double4{an.cphi, an.cth, an.cpsi, an.cboom};
   // the wind profile at the sail's centre and at the windage point
   c.shear_h0 = std::max(point_height(s, R, sail_ce(m, an.cboom, an.sboom)), WindField::kMinHeight);
   const auto shear = w.wind.shear_factors(c.shear_h0, point_height(s, R, m.windage_point));
@@ -157,7 +180,7 @@ inline __attribute__((always_inline)) void evaluate_forces(const BoatModel& m, c
   const Vec3 omega = s.nu.tail<3>();
 
   // kinematics: eta_dot = J(eta) nu (Fossen 2021, Ch. 2)
-  const Angles an = angles(s);
+  const Angles an = near_angles(s, c);
   const Mat3 R = rotation(an);
   if constexpr (kTerms) {
     d->R = R;

@@ -34,6 +34,9 @@ struct StepCache {
   };
   bool surface = false;  ///< waves present
   double t0 = 0.0;
+  /// Roll, pitch, yaw and boom angle at the step start, with their sines and
+  /// cosines: the stages take theirs by angle addition (near_angles()).
+  Double4 angle0{}, sin0{}, cos0{};
   int strip_blocks = 0;
   std::array<StripBlock, BoatModel::kMaxStrips / 4> strips;  ///< the first strip_blocks are set
   double shear_h0 = 1.0, shear_f0 = 1.0;

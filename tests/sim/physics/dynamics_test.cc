@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/rotation.h"
 #include "core/units.h"
 #include "support/eboat.h"
 
@@ -32,6 +33,31 @@ TEST(Dynamics, CapsizedSailUnderwaterNeverSeesReversedWind) {
   StepData d;
   forward(eboat(), w, s, c, d);
   EXPECT_GE(d.wind_at_ce_n.dot(w.wind.velocity_ref_n), 0.0);
+}
+
+// The RK4 stages take their sines and cosines by angle addition from the
+// step start's (near_angles() in dynamics.cc, |change| <= 0.1 rad; beyond,
+// fast_sincos): the rotation and the boom's direction as from the angles
+// themselves, to rounding.
+TEST(Dynamics, StageAnglesByAdditionMatchTheDirectOnes) {
+  const World w = wind_world(12.0, 90.0);
+  BoatState s0 = initial_state(eboat(), {}, 0);
+  s0.eta.tail<3>() << 0.3, -0.1, 2.5;
+  s0.boom_rad = 0.6;
+  StepCache c0;
+  prepare_step_cache(eboat(), w, s0, c0);
+  for (const double delta : {0.0, 1e-6, 1e-3, 0.03, -0.07, 0.0999, 0.15, -0.6}) {
+    BoatState s = s0;
+    s.eta.tail<3>() += Vec3(delta, -0.5 * delta, 0.8 * delta);
+    s.boom_rad += -delta;
+    StepData near, direct;
+    forward(eboat(), w, s, c0, near);  // a stage of the step that started at s0
+    forward(eboat(), w, s, direct);    // its own trig
+    const Mat3 exact = rzyx(s.eta[3], s.eta[4], s.eta[5]);
+    EXPECT_LT((near.R - exact).cwiseAbs().maxCoeff(), 2e-15) << delta;
+    EXPECT_LT((near.R - direct.R).cwiseAbs().maxCoeff(), 2e-15) << delta;
+    EXPECT_LT((near.sail.point - direct.sail.point).cwiseAbs().maxCoeff(), 4e-15) << delta;
+  }
 }
 
 TEST(Dynamics, TotalIsTheSumOfTheTerms) {
