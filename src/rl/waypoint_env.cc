@@ -228,11 +228,16 @@ void WaypointEnv::place_obstacle(const ResetOptions& o, double bearing_rad) {
   obstacles_ = ObstacleSet({box});
 }
 
-// Hull contact after a physics step: the boat stops (velocities zeroed).
-bool WaypointEnv::collided() {
+// Hull contact along a physics step's move from `before` (at t0_s;
+// check_motion(), so nothing passes through), and with check_before at
+// `before` itself (the episode's start pose): the boat stops (velocities zeroed).
+bool WaypointEnv::collided(const Pose2& before, double t0_s, bool check_before) {
   if (obstacles_.size() == 0) return false;
   const BoatState& s = sim_.state();
-  if (!collisions_.check(obstacles_, Pose2{s.eta[0], s.eta[1], s.eta[5]}, s.time_s).collided) return false;
+  const bool hit = (check_before && collisions_.check(obstacles_, before, t0_s).collided) ||
+                   collisions_.check_motion(obstacles_, before, Pose2{s.eta[0], s.eta[1], s.eta[5]}, t0_s, s.time_s)
+                       .collided;
+  if (!hit) return false;
   sim_.mutable_state().nu.setZero();
   return true;
 }
@@ -283,9 +288,19 @@ void WaypointEnv::step_group(std::span<WaypointEnv* const> envs, const float* co
         which[m++] = i;
       }
       if (m == 0) break;
+      std::array<Pose2, kBatchLanes> before;
+      std::array<double, kBatchLanes> t0;
+      for (std::size_t q = 0; q < m; ++q) {
+        const BoatState& s = sims[q]->state();
+        before[q] = Pose2{s.eta[0], s.eta[1], s.eta[5]};
+        t0[q] = s.time_s;
+      }
       Simulator::step_batch(std::span<Simulator* const>(sims.data(), m),
                             std::span<const Actuation* const>(commands.data(), m));
-      for (std::size_t q = 0; q < m; ++q) hit[which[q]] = envs[g + which[q]]->collided();
+      for (std::size_t q = 0; q < m; ++q) {
+        WaypointEnv& e = *envs[g + which[q]];
+        hit[which[q]] = e.collided(before[q], t0[q], e.steps_ == 0 && k == 0);
+      }
     }
     for (std::size_t i = 0; i < n; ++i) envs[g + i]->finish_step(hit[i], obs[g + i], out[g + i]);
   }

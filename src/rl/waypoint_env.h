@@ -110,7 +110,7 @@ class WaypointEnv {
   double draw(const Sampler& s);
   void start_weather(std::uint64_t episode_seed);
   void place_obstacle(const ResetOptions& o, double bearing_rad);
-  bool collided();
+  bool collided(const Pose2& before, double t0_s, bool check_before);
   void observe(float* obs);
   void check_step(const float* action) const;  ///< throws as step() does
   void set_command(const float* action);

@@ -112,12 +112,15 @@ void ScenarioRunner::update_waypoints() {
 }
 
 // Contact model (docs/world.md): the hull footprint is checked against every
-// obstacle after each step; on a contact the boat stops (velocities zeroed)
-// and the run ends there, flagged.
-bool ScenarioRunner::check_collisions() {
+// obstacle at the start and along each step's move from `before` (at t0_s;
+// sub-divided so that nothing passes through, check_motion()); on a contact
+// the boat stops (velocities zeroed) and the run ends there, flagged.
+bool ScenarioRunner::check_collisions(const Pose2* before, double t0_s) {
   if (obstacles_.size() == 0) return false;
   const BoatState& s = sim_.state();
-  const CollisionResult c = collisions_.check(obstacles_, Pose2{s.eta[0], s.eta[1], s.eta[5]}, s.time_s);
+  const Pose2 now{s.eta[0], s.eta[1], s.eta[5]};
+  const CollisionResult c = before ? collisions_.check_motion(obstacles_, *before, now, t0_s, s.time_s)
+                                   : collisions_.check(obstacles_, now, s.time_s);
   if (!c.collided) return false;
   stats_.collided = true;
   stats_.collided_at_s = s.time_s;
@@ -174,6 +177,7 @@ const RunStats& ScenarioRunner::run(const RowSink& sink, const ScanSink& scans) 
   sensors_.reset(scenario_.seed);
   sim_.refresh_data();
   update_sensors(0, scans);  // first samples at t = 0
+  const bool start_in_contact = check_collisions(nullptr, 0.0);  // then the t = 0 row is the last
   for (;; ++k) {
     apply_due(k);
     update_waypoints();
@@ -183,8 +187,10 @@ const RunStats& ScenarioRunner::run(const RowSink& sink, const ScanSink& scans) 
       ++stats_.rows;
       while (row_step <= k) row_step = step_index(static_cast<double>(++row) * period, dt);
     }
-    if (k == n_steps_) break;
+    if (k == n_steps_ || start_in_contact) break;
     const double n0 = sim_.state().eta[0], e0 = sim_.state().eta[1];
+    const Pose2 before{n0, e0, sim_.state().eta[5]};
+    const double t_before = sim_.state().time_s;
     if (heading_ref_rad_) {
       const BoatState& s = sim_.state();
       command_.rudder_rad = autopilot_rudder(scenario_.controller.autopilot, *heading_ref_rad_, s.eta[5],
@@ -200,7 +206,7 @@ const RunStats& ScenarioRunner::run(const RowSink& sink, const ScanSink& scans) 
     update_sensors(k + 1, scans);
     stats_.distance_m += std::hypot(s.eta[0] - n0, s.eta[1] - e0);
     stats_.max_abs_roll_rad = std::max(stats_.max_abs_roll_rad, std::abs(s.eta[3]));
-    if (check_collisions()) {  // the contact's row is the last one
+    if (check_collisions(&before, t_before)) {  // the contact's row is the last one
       ++k;
       sink(sample(k), sim_.data());
       ++stats_.rows;

@@ -117,7 +117,7 @@ class ScenarioRunner {
   RunStats stats_;
   ObstacleSet obstacles_;
   CollisionChecker collisions_;
-  bool check_collisions();
+  bool check_collisions(const Pose2* before, double t0_s);
 };
 
 }  // namespace brisa

@@ -80,6 +80,25 @@ TEST(ObstacleTask, ResetOptionsCanGiveAnyTaskItsObstacles) {
   EXPECT_EQ(env->obstacles().size(), 1);  // the task's box again
 }
 
+// A start pose in contact ends the first step, even when the obstacle is
+// clear of the hull after the first physics step (it moves away at 20 m/s).
+TEST(ObstacleTask, AStartInContactEndsTheFirstStep) {
+  ResetOptions o;
+  o.heading_rad = 0.0;
+  o.wind_speed_mps = 0.0;
+  o.obstacles = std::vector<Obstacle>{
+      {Circle{0.3}, {0.0, 0.6, 0.0}, ConstantVelocity{Vec2(0.0, 20.0)}, "jet ski"}};  // over the starboard side
+  std::vector<float> obs(10);
+  EnvInfo info;
+  auto env = make_env("Eboat63-v0");
+  env->reset(0, o, obs.data(), info);
+  std::vector<float> act{0.0f, 0.0f, 0.0f};
+  StepResult r;
+  env->step(act.data(), obs.data(), r);
+  EXPECT_TRUE(r.terminated);
+  EXPECT_TRUE(r.info.collided);
+}
+
 TEST(ObstacleTask, DrivingStraightCollidesAndEndsTheEpisode) {
   auto env = make_env("Eboat93-v0");
   const StepResult r = run(*env, box_ahead(40.0), false);

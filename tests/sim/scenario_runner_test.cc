@@ -191,6 +191,39 @@ TEST(ScenarioRunner, PassingHalfAMetreClearIsNoCollision) {
   EXPECT_NEAR(st.simulated_s, 30.0, 1e-9);
 }
 
+// A thin vessel crossing at 12 m/s moves 1.2 m per 0.1 s step, more than the
+// beam plus its own width: checked only at the step ends it would pass
+// through the boat; each step's move is sub-divided (check_motion).
+TEST(ScenarioRunner, AFastObstacleDoesNotPassThroughTheBoatAtACoarseStep) {
+  Scenario s = base_scenario(3.0);
+  s.dt_s = 0.1;
+  s.output.log_period_s = 0.1;
+  Obstacle vessel;
+  vessel.shape = Box{5.0, 0.1};  // 10 m long (north-south), 0.2 m wide
+  vessel.pose = Pose2{0.0, -6.6, 0.0};
+  vessel.motion = ConstantVelocity{Vec2(0.0, 12.0)};
+  s.obstacles = {vessel};
+  RunStats st;
+  run_rows(s, &st);
+  ASSERT_TRUE(st.collided);
+  // its east face reaches the hull's port side (-0.48 m) at (6.6 - 0.1 - 0.48) / 12 = 0.50 s
+  EXPECT_NEAR(st.collided_at_s, 0.5, 0.1 + 1e-9);
+}
+
+// A boat that starts in contact is stopped at once: the t = 0 row is the last.
+TEST(ScenarioRunner, AStartInContactEndsTheRunAtTheFirstRow) {
+  Scenario s = base_scenario(5.0);
+  s.controller.commands = {command(0.0, 0.0, std::nullopt, 5)};
+  s.obstacles = {buoy(0.0, 0.6, 0.3)};  // overlaps the starboard side
+  RunStats st;
+  const auto rows = run_rows(s, &st);
+  ASSERT_TRUE(st.collided);
+  EXPECT_EQ(st.collided_at_s, 0.0);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].collided, 1);
+  EXPECT_EQ(st.steps, 0);
+}
+
 TEST(ScenarioRunner, ScanSectorsSeeTheObstaclesAndReadMaxRangeWithoutAny) {
   Scenario s = base_scenario(2.0);
   s.output.log_period_s = 0.5;

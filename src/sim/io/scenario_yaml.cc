@@ -245,7 +245,12 @@ void read_obstacle(YamlMap& m, std::vector<Obstacle>& out) {
       o.shape = b;
     }
   }
-  m.map("motion", [&](YamlMap& x) { read_motion(x, o.motion); });
+  if (type == 2 && m.has("motion")) {
+    m.error("motion", "an island does not move (its polygon is in world coordinates)");
+    m.take("motion");
+  } else {
+    m.map("motion", [&](YamlMap& x) { read_motion(x, o.motion); });
+  }
   const std::string problem = obstacle_problem(o);  // only for an obstacle whose keys all read
   if (m.diagnostics().size() == problems_before && !problem.empty()) m.problem(problem);
   out.push_back(std::move(o));

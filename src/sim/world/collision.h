@@ -5,10 +5,10 @@
 // Tunnelling (docs/world.md): two outlines can pass through each other
 // between two checks only if, between them, some hull point moves farther
 // than the hull's smallest width (0.96 m, the beam) plus the obstacle's
-// width. At 4 m/s and dt = 0.01 s a hull point moves <= 0.04 m + yaw rate x
-// 1.25 m per step, far below 0.96 m, so a check after every step cannot
-// miss a contact. check_motion() sub-divides a longer move (bigger dt or
-// faster bodies) so that no check is more than half the smallest width apart.
+// width. check_motion() sub-divides a move (a big dt, fast bodies) so that no
+// check is more than half the smallest width apart; a corner that only
+// grazes the hull between two checks (shallower than about half the travel
+// between them) can still be missed.
 #pragma once
 
 #include "sim/world/contact.h"

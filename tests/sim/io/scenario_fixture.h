@@ -92,7 +92,9 @@ inline void expect_same_scenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.wind.station, b.wind.station);
   EXPECT_EQ(a.wind.start_hour, b.wind.start_hour);
   EXPECT_EQ(a.wind.series != nullptr, b.wind.series != nullptr);
-  if (a.wind.series && b.wind.series) EXPECT_EQ(a.wind.series->records.size(), b.wind.series->records.size());
+  if (a.wind.series && b.wind.series) {
+    EXPECT_EQ(a.wind.series->records.size(), b.wind.series->records.size());
+  }
   EXPECT_EQ(a.waves.enabled, b.waves.enabled);
   EXPECT_EQ(a.waves.from_wind, b.waves.from_wind);
   EXPECT_EQ(a.waves.fetch_m, b.waves.fetch_m);
@@ -124,8 +126,12 @@ inline void expect_same_scenario(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(x.pose.north_m, y.pose.north_m) << i;
     EXPECT_EQ(x.pose.east_m, y.pose.east_m) << i;
     EXPECT_EQ(x.pose.heading_rad, y.pose.heading_rad) << i;
-    if (const auto* c = std::get_if<Circle>(&x.shape)) EXPECT_EQ(c->radius_m, std::get<Circle>(y.shape).radius_m);
-    if (const auto* p = std::get_if<Polygon>(&x.shape)) EXPECT_EQ(p->vertices, std::get<Polygon>(y.shape).vertices);
+    if (const auto* c = std::get_if<Circle>(&x.shape)) {
+      EXPECT_EQ(c->radius_m, std::get<Circle>(y.shape).radius_m);
+    }
+    if (const auto* p = std::get_if<Polygon>(&x.shape)) {
+      EXPECT_EQ(p->vertices, std::get<Polygon>(y.shape).vertices);
+    }
     if (const auto* w = std::get_if<WaypointPath>(&x.motion)) {
       EXPECT_EQ(w->points, std::get<WaypointPath>(y.motion).points);
       EXPECT_EQ(w->speed_mps, std::get<WaypointPath>(y.motion).speed_mps);

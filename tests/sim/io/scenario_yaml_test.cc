@@ -320,6 +320,17 @@ TEST_F(ScenarioYaml, BadObstaclesNameTheItem) {
   EXPECT_EQ(find_key(ds, "obstacles[2].polygon")->line, 6);
 }
 
+// An island's polygon is in world coordinates: a motion would have moved it
+// about the origin, so it is an input error.
+TEST_F(ScenarioYaml, AnIslandDoesNotMove) {
+  const auto d = only_error(kMinimal +
+                            "obstacles:\n"
+                            "  - {type: island, polygon: [[20, -2], [24, -2], [24, 2], [20, 2]], "
+                            "motion: {path_ne_m: [[0, 0], [0, 1]], speed_mps: 1}}\n");
+  EXPECT_EQ(d.key, "obstacles[0].motion");
+  EXPECT_NE(d.rule.find("island does not move"), std::string::npos) << d.rule;
+}
+
 // A shape or path problem of an obstacle is reported with the file's other
 // problems (an earlier problem anywhere in the file used to hide it).
 TEST_F(ScenarioYaml, ObstacleShapeProblemsAreReportedWithTheOthers) {
