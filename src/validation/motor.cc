@@ -27,7 +27,7 @@ Experiment acceleration(const Context& c) {
   std::vector<double> steady, t95;
   for (int level = 1; level <= 5; ++level) {
     Simulator sim = make_sim(c, s);
-    const auto log = run_logged(sim, s.duration_s, 0.1, [&](const Simulator&, Actuation& a) { a.propeller = level; });
+    const auto log = run_logged(c, sim, s.duration_s, 0.1, [&](const Simulator&, Actuation& a) { a.propeller = level; });
     const double u_ss = mean_after(log, s.duration_s - 5.0, u_of);
     double t = std::nan("");
     for (const auto& p : log)
@@ -43,7 +43,7 @@ Experiment acceleration(const Context& c) {
     vs_d.series.push_back(series(level_label(level), log, north_of, u_of));
   }
   Simulator astern = make_sim(c, s);
-  const auto back = run_logged(astern, s.duration_s, 0.1, [](const Simulator&, Actuation& a) { a.propeller = -5; });
+  const auto back = run_logged(c, astern, s.duration_s, 0.1, [](const Simulator&, Actuation& a) { a.propeller = -5; });
   const double u_back = mean_after(back, s.duration_s - 5.0, u_of);
   e.values.push_back({"steady_speed_level -5", u_back, "m/s"});
 
@@ -63,6 +63,13 @@ Experiment acceleration(const Context& c) {
   return e;
 }
 
+namespace {
+
+// The larger of two values, NaN if either is (std::max(a, NaN) is a).
+double larger_or_nan(double a, double b) { return std::isnan(a) || std::isnan(b) ? std::nan("") : std::max(a, b); }
+
+}  // namespace
+
 Experiment turning(const Context& c) {
   Experiment e{"turning", "Turning from rest, rudder +-60 deg, 15 s per level", "paper Fig. 21", "", {}, {}, {}};
   const Scenario s = experiment_scenario(c, e.id);
@@ -72,13 +79,13 @@ Experiment turning(const Context& c) {
   for (double rudder_deg : {60.0, -60.0}) {
     for (int level = 1; level <= 5; ++level) {
       Simulator sim = make_sim(c, s);
-      const auto log = run_logged(sim, s.duration_s, 0.05, [&](const Simulator&, Actuation& a) {
+      const auto log = run_logged(c, sim, s.duration_s, 0.05, [&](const Simulator&, Actuation& a) {
         a.propeller = level;
         a.rudder_rad = deg2rad(rudder_deg);
       });
       std::vector<double> n, ea;  // the second half: the steady part of the turn
       for (const auto& p : log)
-        if (p.t_s >= 0.5 * s.duration_s) n.push_back(p.north_m), ea.push_back(p.east_m);
+        if (p.t_s >= 0.5 * s.duration_s - 1e-9) n.push_back(p.north_m), ea.push_back(p.east_m);
       const double d = fitted_circle_diameter(n, ea);
       (rudder_deg > 0 ? diameter_stbd : diameter_port).push_back(d);
       const std::string side = rudder_deg > 0 ? "starboard" : "port";
@@ -100,7 +107,7 @@ Experiment turning(const Context& c) {
   e.checks.push_back(rule("turning.diameter_shrinks_with_level", "paper Fig. 21 (validation issue)",
                           diameter_stbd[4], "m", "strictly decreasing over levels 1-5, both sides", shrinks));
   e.checks.push_back(at_most("turning.diameter_level5", "core issue (paper Fig. 21: about the boat's size)",
-                             std::max(diameter_stbd[4], diameter_port[4]), "m", 10.0));
+                             larger_or_nan(diameter_stbd[4], diameter_port[4]), "m", 10.0));
   e.checks.push_back(in_range("turning.port_starboard_ratio_level5", "core issue (symmetric hull)",
                               diameter_stbd[4] / diameter_port[4], "1", 0.95, 1.05));
   Panel diam{"Turning diameter per level", "propeller level", "diameter [m]", "line", {}};
@@ -117,7 +124,7 @@ Experiment turn_full_speed(const Context& c) {
   e.scenario = s.file;
   const double approach_s = 30.0;
   Simulator sim = make_sim(c, s);
-  const auto log = run_logged(sim, s.duration_s, 0.02, [&](const Simulator& x, Actuation& a) {
+  const auto log = run_logged(c, sim, s.duration_s, 0.02, [&](const Simulator& x, Actuation& a) {
     a.propeller = 5;
     a.rudder_rad = x.state().time_s < approach_s ? hold(x, 0.0) : deg2rad(60.0);
   });
@@ -155,7 +162,7 @@ Experiment coast_down(const Context& c) {
   const Scenario s = experiment_scenario(c, e.id);
   e.scenario = s.file;
   Simulator sim = make_sim(c, s);
-  const auto log = run_logged(sim, s.duration_s, 0.1, [](const Simulator&, Actuation&) {});
+  const auto log = run_logged(c, sim, s.duration_s, 0.1, [](const Simulator&, Actuation&) {});
   double worst_rise = 0.0;
   for (std::size_t i = 1; i < log.size(); ++i) worst_rise = std::max(worst_rise, log[i].kinetic_j - log[i - 1].kinetic_j);
   e.values = {{"initial_speed", log.front().u_mps, "m/s"}, {"final_speed", log.back().u_mps, "m/s"},

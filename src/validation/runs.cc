@@ -39,7 +39,8 @@ Sample sample_of(const Simulator& sim) {
   return x;
 }
 
-std::vector<Sample> run_logged(Simulator& sim, double duration_s, double period_s, const Controller& control) {
+std::vector<Sample> run_logged(const Context& c, Simulator& sim, double duration_s, double period_s,
+                               const Controller& control) {
   const auto steps = static_cast<long>(std::lround(duration_s / sim.dt()));
   const auto every = std::max(1L, static_cast<long>(std::lround(period_s / sim.dt())));
   std::vector<Sample> log{sample_of(sim)};
@@ -49,6 +50,7 @@ std::vector<Sample> run_logged(Simulator& sim, double duration_s, double period_
     sim.step(a);
     if (sim.state().diverged) {
       log.push_back(sample_of(sim));
+      if (c.diverged_runs) ++*c.diverged_runs;
       break;
     }
     if (k % every == 0) log.push_back(sample_of(sim));

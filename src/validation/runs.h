@@ -17,6 +17,7 @@ struct Context {
   const BoatModel* boat = nullptr;
   std::string validation_dir;  ///< holds the experiments' scenario files
   bool quick = false;          ///< the reduced set (`brisa validate --quick`)
+  int* diverged_runs = nullptr;  ///< run_logged() counts the runs that diverged here (run_suite())
 };
 
 /// data/validation/<id>.yaml, parsed (throws InputError).
@@ -45,8 +46,10 @@ inline double north_of(const Sample& s) { return s.north_m; }
 inline double east_of(const Sample& s) { return s.east_m; }
 
 /// Steps for duration_s, logging every period_s (and at t = 0). Stops early
-/// when the state diverges (the last sample then has the last finite state).
-std::vector<Sample> run_logged(Simulator& sim, double duration_s, double period_s, const Controller& control);
+/// when the state diverges (the last sample then has the last finite state)
+/// and counts it in c.diverged_runs.
+std::vector<Sample> run_logged(const Context& c, Simulator& sim, double duration_s, double period_s,
+                               const Controller& control);
 
 /// Mean of f over the samples with t >= from_s.
 double mean_after(const std::vector<Sample>& log, double from_s, double (*f)(const Sample&));

@@ -30,7 +30,10 @@ constexpr double kHeldCourseDeg = 5.0;
 SteadySail sail(const Context& c, const Scenario& s, double tws_kn, double twa_deg, double sheet_deg,
                 double duration_s, double average_s) {
   Simulator sim = make_sim(c, s, tws_kn, twa_deg);
-  const auto log = run_logged(sim, duration_s, 0.5, [&](const Simulator& x, Actuation& a) {
+  BoatState start = sim.state();  // on the course from the start, whatever the scenario's heading
+  start.eta[5] = 0.0;
+  sim.reset(start);
+  const auto log = run_logged(c, sim, duration_s, 0.5, [&](const Simulator& x, Actuation& a) {
     a.sheet_rad = deg2rad(sheet_deg);
     a.rudder_rad = hold(x, 0.0);
   });
@@ -51,14 +54,15 @@ SteadySail best_sail(const Context& c, const Scenario& s, double tws_kn, double 
   return best;
 }
 
-// The close-hauled angle: the TWA of best upwind VMG, u cos(TWA), over 40-65 deg.
+// The close-hauled angle: the TWA of best upwind VMG, u cos(TWA), over 40-65 deg;
+// NaN when the course is held at none of them.
 double close_hauled_twa(const Context& c, const Scenario& s, double tws_kn) {
   const std::vector<double> sheets = c.quick ? std::vector<double>{0, 15, 30} : std::vector<double>{0, 10, 15, 20, 30};
-  double best = -1e9, angle = 45.0;
+  double best = -1e9, angle = std::nan("");
   for (double twa = 40.0; twa <= 65.0; twa += 5.0) {
     const SteadySail p = best_sail(c, s, tws_kn, twa, sheets, s.duration_s, 20.0);
     const double vmg = p.held ? p.surge_mps * std::cos(deg2rad(twa)) : -1e9;
-    if (vmg > best) best = vmg, angle = twa;
+    if (p.held && vmg > best) best = vmg, angle = twa;
   }
   return angle;
 }
@@ -81,16 +85,20 @@ TackRun tack_run(const Context& c, const Scenario& s, double tws_kn, double twa0
   st.eta[5] = before;
   sim.reset(st);
   bool through = false;
+  double turned = 0.0, last = wrap_pi(before);  // the heading followed continuously (a turn to port lowers it)
   TackRun r;
-  r.log = run_logged(sim, duration_s, 0.1, [&](const Simulator& x, Actuation& a) {
+  r.log = run_logged(c, sim, duration_s, 0.1, [&](const Simulator& x, Actuation& a) {
     const double t = x.state().time_s, psi = wrap_pi(x.state().eta[5]);
     a.sheet_rad = deg2rad(15.0);
+    turned += wrap_pi(psi - last);
+    last = psi;
     if (t < helm_s) {
       a.rudder_rad = hold(x, before);
       r.entry_mps = x.state().nu[0];
       return;
     }
-    through = through || psi <= -deg2rad(10.0);
+    // through the wind by the bow: 10 deg past it to port (not round by the stern)
+    through = through || wrap_pi(before) + turned <= -deg2rad(10.0);
     a.rudder_rad = through ? hold(x, after) : -deg2rad(60.0);
   });
   // settled on the new tack: the last 10 s within 20 deg of it, making way
@@ -115,7 +123,7 @@ Experiment tack(const Context& c) {
   bool tacked_12 = false;
   for (double kn : winds) {
     const double close_hauled = close_hauled_twa(c, s, kn);  // best upwind VMG at this wind
-    const TackRun r = tack_run(c, s, kn, close_hauled, 40.0, 80.0);
+    const TackRun r = tack_run(c, s, kn, std::isnan(close_hauled) ? 45.0 : close_hauled, 40.0, 80.0);
     e.values.push_back({"close_hauled_twa_" + format_value(kn) + "kn", close_hauled, "deg"});
     if (kn == 12.0) entry_12 = r.entry_mps, tacked_12 = r.success;
     e.values.push_back({"entry_speed_" + format_value(kn) + "kn", r.entry_mps, "m/s"});
@@ -156,7 +164,7 @@ Experiment heel(const Context& c) {
   std::vector<double> steady, peak;
   for (double kn : {0.0, 20.0, 25.0, 30.0}) {
     Simulator sim = make_sim(c, s, kn, 90.0);
-    const auto log = run_logged(sim, s.duration_s, 0.1, [](const Simulator& x, Actuation& a) {
+    const auto log = run_logged(c, sim, s.duration_s, 0.1, [](const Simulator& x, Actuation& a) {
       a.sheet_rad = 0.0;
       a.rudder_rad = hold(x, 0.0);
     });
@@ -220,7 +228,9 @@ Experiment polar(const Context& c) {
   Panel p{"Polar diagram", "true wind angle [deg]", "boat speed [m/s]", "polar", {}};
   for (double kn : winds) {
     std::vector<double> twa;
-    for (double a = 0; a <= 180.0; a += (a >= 20.0 && a < 60.0) ? 5.0 : 15.0) twa.push_back(a);
+    for (double a : {0.0, 15.0}) twa.push_back(a);  // then every 5 deg from 20 to 60, every 15 to 180
+    for (double a = 20.0; a <= 60.0; a += 5.0) twa.push_back(a);
+    for (double a = 75.0; a <= 180.0; a += 15.0) twa.push_back(a);
     Series line{format_value(kn) + " kn", {}, {}};
     double best = -1e9, best_twa = 0.0, vmg_up = -1e9, vmg_down = -1e9;
     for (double a : twa) {

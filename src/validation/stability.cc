@@ -85,11 +85,16 @@ Experiment stability(const Context& c) {
   }
   e.values = {{"max_gz", max_gz, "m"}, {"angle_of_max_gz", max_angle, "deg"},
               {"angle_of_vanishing_stability", std::isnan(vanish) ? 180.0 : vanish, "deg"}};
-  bool positive = true;
-  for (std::size_t i = 1; i < gz.x.size(); ++i)
-    if (gz.x[i] <= 60.0) positive = positive && gz.y[i] > 0.0;
+  double least_gz = std::nan("");  // the smallest GZ over 0 < heel <= 60 deg (NaN if any is)
+  bool any_nan = false;
+  for (std::size_t i = 1; i < gz.x.size(); ++i) {
+    if (gz.x[i] > 60.0) continue;
+    any_nan = any_nan || std::isnan(gz.y[i]);
+    least_gz = i == 1 ? gz.y[i] : std::min(least_gz, gz.y[i]);
+  }
+  if (any_nan) least_gz = std::nan("");
   e.checks.push_back(rule("stability.gz_positive_to_60deg", "core issue (no capsize at 30 kn: |roll| < 60 deg)",
-                          gz.y.size() > 1 ? gz.y[1] : 0.0, "m", "GZ > 0 for 0 < heel <= 60 deg", positive));
+                          least_gz, "m", "GZ > 0 for 0 < heel <= 60 deg (the smallest)", least_gz > 0.0));
   e.checks.push_back(in_range("stability.angle_of_max_gz", "naval architecture (max GZ of a ballasted keelboat)",
                               max_angle, "deg", 20.0, 120.0));
 
@@ -108,7 +113,7 @@ Experiment stability(const Context& c) {
     BoatState st = sim.state();
     st.eta[k] += offset[i];
     sim.reset(st);
-    const auto log = run_logged(sim, s.duration_s, 0.01, [](const Simulator&, Actuation&) {});
+    const auto log = run_logged(c, sim, s.duration_s, 0.01, [](const Simulator&, Actuation&) {});
     const double measured = decay_period(log, field[i], eq[i]);
     e.values.push_back({dof_name(i) + "_period_computed", computed, "s"});
     e.values.push_back({dof_name(i) + "_period_free_decay", measured, "s"});

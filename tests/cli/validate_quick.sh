@@ -16,6 +16,10 @@ for c in j["checks"]:
     assert c["figure"] and c["expected"], c
 for e in j["experiments"]:
     assert e["panels"] and all(p["series"] for p in e["panels"]), e["id"]
+# the polar's angles: 0, 15, every 5 deg from 20 to 60, every 15 deg to 180
+polar = [e for e in j["experiments"] if e["id"] == "polar"][0]
+twa = polar["panels"][0]["series"][0]["x"]
+assert twa == [0, 15] + list(range(20, 61, 5)) + list(range(75, 181, 15)), twa
 PYEOF
 if $PY -c "import matplotlib" 2>/dev/null && [ -d "$(dirname "$BRISA")/../python/brisa" ]; then
   for id in acceleration polar stability; do [ -s "$TMP/v/$id.png" ] || fail "$id.png missing"; done
