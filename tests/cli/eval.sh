@@ -27,6 +27,17 @@ if bad: print("\n".join(bad))
 sys.exit(1 if bad else 0)
 PYEOF
 
+# A trained (TorchScript) policy too: each episode is a function of its seed
+# and the policy alone, whatever --threads and --episodes (a batched forward
+# pass rounded an action by the batch's size: episodes 23, 28 and 47 of these
+# 60 differed between 1 and 2 threads)
+P62="$ROOT/data/policies/eboat62_ppo.pt"
+expect_rc 0 "$BRISA" eval --env Eboat62-v0 --policy "$P62" --episodes 60 --threads 1 --episodes-csv "$TMP/p1.csv"
+expect_rc 0 "$BRISA" eval --env Eboat62-v0 --policy "$P62" --episodes 60 --threads 2 --episodes-csv "$TMP/p2.csv"
+expect_rc 0 "$BRISA" eval --env Eboat62-v0 --policy "$P62" --episodes 8 --threads 2 --episodes-csv "$TMP/p8.csv"
+cmp -s "$TMP/p1.csv" "$TMP/p2.csv" || fail "eval of a TorchScript policy: --threads 1 and 2 differ"
+[ "$(head -9 "$TMP/p1.csv")" = "$(cat "$TMP/p8.csv")" ] || fail "eval of a TorchScript policy: --episodes 8 and 60 differ"
+
 # --overrides: task-file keys; a 5-step limit cuts every episode, and the
 # overrides are echoed
 expect_rc 0 "$BRISA" eval --env Eboat62-v0 --policy pid --episodes 6 --seed 5 --json --threads 1 \

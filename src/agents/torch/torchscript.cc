@@ -47,10 +47,15 @@ class TorchScriptPolicy final : public Policy {
   TorchScriptPolicy(torch::jit::Module m, std::string name, int obs_dim, int act_dim)
       : module_(std::move(m)), name_(std::move(name)), obs_dim_(obs_dim), act_dim_(act_dim) {}
   std::string name() const override { return name_; }
+  // Row by row: a matrix product's rounding depends on the batch's size and
+  // a row's place in it, so a batched call would make an action depend on
+  // the other envs (and `brisa eval`'s results on --threads and --episodes).
   void act(const float* obs, int n, float* actions) override {
     torch::NoGradGuard g;
-    const auto out = module_.forward({view_rows(obs, n, obs_dim_)}).toTensor();
-    copy_out(out, actions);
+    for (int i = 0; i < n; ++i) {
+      const auto out = module_.forward({view_rows(obs + static_cast<std::ptrdiff_t>(i) * obs_dim_, 1, obs_dim_)});
+      copy_out(out.toTensor(), actions + static_cast<std::ptrdiff_t>(i) * act_dim_);
+    }
   }
   torch::jit::Module module_;
 
