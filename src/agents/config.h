@@ -17,8 +17,8 @@ struct NetConfig {
   std::string activation;        ///< "tanh" | "relu" ("": the algorithm's default)
 };
 template <class V> void visit(V& v, NetConfig& p) {
-  v("pi", p.pi, Rule::range(1, 4096));
-  v("critic", p.critic, Rule::range(1, 4096));
+  v("pi", p.pi, Rule::integer_range(1, 4096));
+  v("critic", p.critic, Rule::integer_range(1, 4096));
   v("activation", p.activation);
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "agents/torch/checkpoint.h"
 #include "agents/torch/torchscript.h"
 
 namespace brisa::agents {
@@ -68,6 +69,54 @@ TEST_P(ResumeTest, ResumingFromACheckpointGivesTheSameNextUpdate) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Algorithms, ResumeTest, ::testing::Values("ppo", "sac"));
+
+// SAC keeps raw observations in its replay buffer and normalises a sampled
+// batch with the statistics of that moment (as SB3's VecNormalize does):
+// normalised ones (z-scores, clipped at 10) would leave the observation box.
+TEST(Sac, TheReplayBufferHoldsRawObservations) {
+  const AgentConfig c = small_config("sac");
+  ASSERT_TRUE(c.normalize_observations);
+  TrainVecEnv env(train_env_factory("Eboat63-v0"), 2, 1);
+  auto a = make("sac", c, env);
+  a->iterate(1000);
+  const std::string ckpt = temp_path("sac_raw.pt");
+  a->save_checkpoint(ckpt);
+  torch::serialize::InputArchive in;
+  load_archive(in, ckpt);
+  for (const char* key : {"buffer.obs", "buffer.next_obs"}) {
+    torch::Tensor t;
+    in.read(key, t);
+    ASSERT_GT(t.numel(), 1000);
+    EXPECT_LE(t.abs().max().item<double>(), 1.0) << key;  // the task's observation box is [-1, 1]
+  }
+  std::filesystem::remove(ckpt);
+}
+
+// A full replay ring resumes only into one of the same size (a larger one
+// would sample slots that were never written).
+TEST(Sac, ResumingAFullBufferIntoAnotherSizeIsAnError) {
+  AgentConfig c = small_config("sac");
+  c.sac.buffer_size = 300;
+  TrainVecEnv env(train_env_factory("Eboat63-v0"), 2, 1);
+  auto a = make("sac", c, env);
+  a->iterate(1000);  // 1000 transitions: the ring is full
+  const std::string ckpt = temp_path("sac_full.pt");
+  a->save_checkpoint(ckpt);
+  c.sac.buffer_size = 600;
+  TrainVecEnv env_b(train_env_factory("Eboat63-v0"), 2, 1);
+  auto b = make("sac", c, env_b);
+  try {
+    b->load_checkpoint(ckpt);
+    ADD_FAILURE() << "a full buffer of 300 loaded into one of 600";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("resume with buffer_size 300"), std::string::npos) << e.what();
+  }
+  c.sac.buffer_size = 300;
+  TrainVecEnv env_c(train_env_factory("Eboat63-v0"), 2, 1);
+  auto same = make("sac", c, env_c);
+  EXPECT_NO_THROW(same->load_checkpoint(ckpt));
+  std::filesystem::remove(ckpt);
+}
 
 TEST(Export, TorchScriptPolicyIsDeterministicAndInTheActionBox) {
   for (const std::string algo : {"ppo", "sac"}) {

@@ -39,7 +39,7 @@ struct PidParams {
   double heading_kp = 1.0;                    ///< [rad rudder / rad error]
   double heading_ki_per_s = 0.1;              ///< [rad rudder / (rad s)]
   double heading_kd_s = 0.5;                  ///< [rad rudder / (rad/s) of turn rate]
-  double integral_band_rad = deg2rad(20.0);   ///< the integral runs only while |e| < this (anti-windup) [rad]
+  double integral_band_rad = deg2rad(20.0);   ///< the integral runs while |e| < this, else resets to 0 (anti-windup) [rad]
   double integral_limit_rad = deg2rad(10.0);  ///< |ki int(e) dt| <= this [rad rudder]
   double rudder_limit_rad = deg2rad(35.0);    ///< |rudder| of the heading loop (beyond it the rudder brakes more than it turns) [rad]
   double manoeuvre_rudder_rad = deg2rad(30.0);  ///< |rudder| while tacking or gybing [rad]

@@ -65,7 +65,7 @@ class Sac final : public Algorithm {
     low_ = space.low, high_ = space.high;
     raw_obs_.resize(static_cast<std::size_t>(n_ * od_));
     obs_.resize(raw_obs_.size());
-    next_obs_.resize(raw_obs_.size());
+    step_raw_.resize(raw_obs_.size());
     next_raw_.resize(raw_obs_.size());
     final_obs_.resize(raw_obs_.size());
     scaled_.resize(static_cast<std::size_t>(n_ * ad_));
@@ -174,13 +174,20 @@ class Sac final : public Algorithm {
       from_tensor(t, v);
       if (v.size() > dst.size()) throw std::runtime_error(path + ": replay buffer larger than buffer_size");
       std::copy(v.begin(), v.end(), dst.begin());
+      return v.size();
     };
     fill("buffer.obs", buffer_.observations);
     fill("buffer.next_obs", buffer_.next_observations);
     fill("buffer.actions", buffer_.actions);
-    fill("buffer.rewards", buffer_.rewards);
+    const auto rows = static_cast<long>(fill("buffer.rewards", buffer_.rewards));
     fill("buffer.dones", buffer_.dones);
-    buffer_.set_position(static_cast<int>(read_scalar(a, "buffer.pos")), read_scalar(a, "buffer.full") > 0.5);
+    const bool full = read_scalar(a, "buffer.full") > 0.5;
+    // a full ring of another size would sample slots never written (or drop some)
+    if (full && rows != buffer_.capacity())
+      throw std::runtime_error(path + ": the replay buffer was full at " + std::to_string(rows) +
+                               " transitions and buffer_size is now " + std::to_string(buffer_.capacity()) +
+                               ": resume with buffer_size " + std::to_string(rows));
+    buffer_.set_position(static_cast<int>(read_scalar(a, "buffer.pos")), full);
     read_norm(a, obs_filter_.norm());
     read_generator(a, gen_);
     env_.restore(read_snapshot(a), raw_obs_.data());
@@ -236,6 +243,7 @@ class Sac final : public Algorithm {
       const auto k = static_cast<std::size_t>(i % ad_);
       env_action_[static_cast<std::size_t>(i)] = low_[k] + (scaled_[static_cast<std::size_t>(i)] + 1.0f) * 0.5f * (high_[k] - low_[k]);
     }
+    step_raw_ = raw_obs_;  // the step's raw observation, for the buffer (same size: no allocation)
     env_.step(env_action_.data(), raw_obs_.data(), rewards_.data(), terminated_.data(), truncated_.data(),
               final_obs_.data());
     timesteps_ += n_;
@@ -246,10 +254,11 @@ class Sac final : public Algorithm {
     for (int i = 0; i < n_; ++i)
       if (terminated_[static_cast<std::size_t>(i)] || truncated_[static_cast<std::size_t>(i)])
         std::copy(final_obs_.begin() + i * od_, final_obs_.begin() + (i + 1) * od_, next_raw_.begin() + i * od_);
-    obs_filter_.apply(next_raw_.data(), n_, next_obs_.data());
+    // raw observations in the buffer, normalised when sampled (with the
+    // statistics of that moment, as every other input of the update)
     for (int i = 0; i < n_; ++i)
-      buffer_.add(obs_.data() + i * od_, scaled_.data() + i * ad_, rewards_[static_cast<std::size_t>(i)],
-                  next_obs_.data() + i * od_, terminated_[static_cast<std::size_t>(i)] != 0);
+      buffer_.add(step_raw_.data() + i * od_, scaled_.data() + i * ad_, rewards_[static_cast<std::size_t>(i)],
+                  next_raw_.data() + i * od_, terminated_[static_cast<std::size_t>(i)] != 0);
     observe(raw_obs_, obs_, true);
   }
 
@@ -258,6 +267,8 @@ class Sac final : public Algorithm {
     const auto idx = torch::randint(0, buffer_.size(), {c_.batch_size}, gen_, torch::kLong);
     buffer_.gather(idx.data_ptr<std::int64_t>(), c_.batch_size, b_obs_.data(), b_act_.data(), b_rew_.data(),
                    b_next_.data(), b_done_.data());
+    obs_filter_.apply(b_obs_.data(), c_.batch_size, b_obs_.data());
+    obs_filter_.apply(b_next_.data(), c_.batch_size, b_next_.data());
     const auto obs = view_rows(b_obs_.data(), c_.batch_size, od_);
     const auto next_obs = view_rows(b_next_.data(), c_.batch_size, od_);
     const auto act = view_rows(b_act_.data(), c_.batch_size, ad_);
@@ -329,7 +340,7 @@ class Sac final : public Algorithm {
   bool learn_alpha_ = true;
   double target_entropy_ = 0.0;
   std::vector<float> low_, high_;
-  std::vector<float> raw_obs_, obs_, next_obs_, next_raw_, final_obs_, scaled_, env_action_, rewards_;
+  std::vector<float> raw_obs_, obs_, step_raw_, next_raw_, final_obs_, scaled_, env_action_, rewards_;
   std::vector<std::uint8_t> terminated_, truncated_;
   std::vector<float> b_obs_, b_next_, b_act_, b_rew_, b_done_;
   long timesteps_ = 0, steps_ = 0, n_updates_ = 0;

@@ -112,6 +112,8 @@ std::string rule_text(const Rule& r) {
       if (std::isinf(r.lo)) return "must be <= " + format_number(r.hi);
       if (std::isinf(r.hi)) return "must be >= " + format_number(r.lo);
       return "must be in [" + format_number(r.lo) + ", " + format_number(r.hi) + "]";
+    case Rule::Kind::integer_range:
+      return "must be an integer in [" + format_number(r.lo) + ", " + format_number(r.hi) + "]";
     case Rule::Kind::any: break;
   }
   return "";
@@ -122,6 +124,7 @@ bool satisfies(double x, const Rule& r) {
     case Rule::Kind::positive: return x > 0.0;
     case Rule::Kind::nonnegative: return x >= 0.0;
     case Rule::Kind::range: return x >= r.lo && x <= r.hi;
+    case Rule::Kind::integer_range: return x >= r.lo && x <= r.hi && x == std::floor(x);
     case Rule::Kind::any: break;
   }
   return true;

@@ -21,7 +21,7 @@ namespace brisa {
 
 /// Validation rule attached to a numeric key.
 struct Rule {
-  enum class Kind { any, positive, nonnegative, range } kind = Kind::any;
+  enum class Kind { any, positive, nonnegative, range, integer_range } kind = Kind::any;
   double lo = -std::numeric_limits<double>::infinity();
   double hi = std::numeric_limits<double>::infinity();
 
@@ -29,6 +29,8 @@ struct Rule {
   static constexpr Rule positive() { return {Kind::positive}; }
   static constexpr Rule nonnegative() { return {Kind::nonnegative}; }
   static constexpr Rule range(double lo, double hi) { return {Kind::range, lo, hi}; }
+  /// A whole number in [lo, hi] (for numbers kept as doubles, e.g. list items).
+  static constexpr Rule integer_range(double lo, double hi) { return {Kind::integer_range, lo, hi}; }
 };
 
 /// One rigid part of the boat, lumped into the 6-DOF body.

@@ -127,6 +127,11 @@ TEST(AgentYaml, ErrorsNameTheLineKeyAndRule) {
   EXPECT_NE(error("algo: sac\nwarm_start: {teacher: pid, steps: 10}\n").find("only PPO"), std::string::npos);
   EXPECT_NE(error("warm_start: {teacher: pid, steps: 10, epoch: 3}\n").find("epoch"), std::string::npos);
   EXPECT_EQ(error("algo: ppo\nwarm_start: {teacher: pid, steps: 10, rounds: 2}\n"), "");
+  // a layer width is a whole number (16.7 was truncated to 16)
+  EXPECT_NE(error("algo: ppo\nnet: {pi: [16.7]}\n").find("must be an integer in [1, 4096]"), std::string::npos)
+      << error("algo: ppo\nnet: {pi: [16.7]}\n");
+  EXPECT_NE(error("algo: ppo\nnet: {critic: [64, 0]}\n").find("net.critic[1]"), std::string::npos);
+  EXPECT_EQ(error("algo: ppo\nnet: {pi: [16, 16], critic: [64.0]}\n"), "");
   EXPECT_THROW(load_agent_config("no_such_preset"), InputError);
 }
 
