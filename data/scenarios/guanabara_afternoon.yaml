@@ -1,7 +1,7 @@
 # An afternoon in Guanabara Bay (docs/weather.md): the guanabara preset at
 # Santos Dumont (SBRJ) from 14 h local time, the sea breeze from the south at
-# its peak, with the preset's gusts and shifts, a fully developed sea of that
-# wind, and the PID sailing the triangle of pid_triangle.yaml for an hour.
+# its peak, with the preset's gusts and shifts, the sea of that wind over a
+# 3 km fetch (fetch-limited), and the PID sailing the triangle of pid_triangle.yaml for an hour.
 # Reference: docs/scenarios.md.
 version: 1
 name: Guanabara Bay sea breeze, 14 h

@@ -192,7 +192,8 @@ void Weather::update_sea(double dt_s, const Vec2& boat_ne, double t_s, World& w,
   const bool moved = built_hs_ < 0.0 ||
                      std::abs(hs - built_hs_) > kSeaRelTolerance * std::max(built_hs_, 0.01) ||
                      std::abs(tp - built_tp_) > kSeaRelTolerance * std::max(built_tp_, 0.1) ||
-                     std::abs(wrap_pi(sea_from_ - built_from_)) > kSeaDirTolerance;
+                     std::abs(wrap_pi(sea_from_ - built_from_)) > kSeaDirTolerance ||
+                     target.fully_developed != built_developed_;  // the spectrum's shape changes
   if (!moved) return;
   WaveSpectrumParams p = sp.shape;
   p.spectrum = target.fully_developed ? WaveSpectrum::pierson_moskowitz : WaveSpectrum::jonswap;
@@ -202,7 +203,7 @@ void Weather::update_sea(double dt_s, const Vec2& boat_ne, double t_s, World& w,
   const WaveField fresh = hs >= kMinSeaHeight && tp > 0.0 ? make_wave_field(p, gravity_) : WaveField{};
   if (force) w.waves = fresh;
   else retune_waves(w.waves, fresh, boat_ne.x(), boat_ne.y(), t_s);
-  built_hs_ = hs, built_tp_ = tp, built_from_ = sea_from_;
+  built_hs_ = hs, built_tp_ = tp, built_from_ = sea_from_, built_developed_ = target.fully_developed;
 }
 
 void Weather::update_current(double t_s, World& w) const {

@@ -146,6 +146,7 @@ class Weather {
   Vec2 drift_ = Vec2::Zero();       ///< integral of the mean wind (gust cells drift with it) [m]
   double sea_u10_ = 0.0, sea_from_ = 0.0;  ///< the lagged effective wind of the sea
   double built_hs_ = -1.0, built_tp_ = 0.0, built_from_ = 0.0;  ///< the wave field's
+  bool built_developed_ = false;  ///< ... and its spectrum (Pierson-Moskowitz when fully developed)
   WeatherNow now_;
 };
 

@@ -111,7 +111,7 @@ TEST_F(ScenarioYamlResolved, RelativeBoatPathIsWrittenAbsolute) {
 }
 
 TEST_F(ScenarioYamlResolved, WeatherModelsRoundTrip) {
-  for (const std::string extra :
+  for (const std::string& extra :
        {std::string("wind: {model: gusty, speed_kn: 11, from_deg: 33, gust_intensity: 0.2, gust_cell_m: 80}\n"
                     "waves: {model: gerstner, from_wind: true, fetch_km: 7.5}\n"
                     "current: {speed_mps: 0.2, to_deg: 10, tidal: {amplitude_mps: 0.3, period_h: 12.42, phase_deg: 15, to_deg: 200}}\n"),

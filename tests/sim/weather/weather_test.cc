@@ -205,6 +205,39 @@ TEST(Weather, SeaFromWindStartsDevelopedAndFollowsTheMeanWindWithItsLag) {
   EXPECT_NEAR(wrap_pi(world.waves.n > 0 ? w.now().sea_from_rad - deg2rad(200.0) : 1.0), 0.0, 1e-9);
 }
 
+// A sea that leaves full development (the wind rises at a fixed fetch) takes
+// the JONSWAP shape at once, though H_s and T_p move by less than the 2 %
+// that rebuilds the field (2.05 -> 2.07 m/s over 10 km crosses X = 2.3077e4).
+TEST(Weather, ASeaLeavingFullDevelopmentChangesItsSpectrum) {
+  WeatherSpec s = gusty(2.05, 0.0);
+  s.wind.gusts.gust_intensity = 0.0;
+  s.wind.gusts.shift_std_rad = 0.0;  // U10 = the mean speed (the reference height is 10 m)
+  s.sea.from_wind = true;
+  s.sea.fetch_m = 10000.0;
+  s.sea.response_time_s = 1.0;
+  Weather w(s, 2);
+  World world;
+  w.start(0.0, Vec2::Zero(), world);
+  ASSERT_TRUE(sea_from_wind(2.05, 10000.0).fully_developed);
+  ASSERT_FALSE(sea_from_wind(2.07, 10000.0).fully_developed);
+  w.set_wind(2.07, 0.0, 0.0, Vec2::Zero(), world);
+  for (int k = 0; k <= 2000; ++k) w.advance(0.01 * k, Vec2::Zero(), world);  // 20 response times
+  WaveSpectrumParams p = s.sea.shape;
+  p.significant_height_m = w.now().sea_hs_m;
+  p.peak_period_s = w.now().sea_tp_s;
+  p.spectrum = WaveSpectrum::jonswap;
+  const WaveField jonswap = make_wave_field(p, 9.81);
+  p.spectrum = WaveSpectrum::pierson_moskowitz;
+  const WaveField pm = make_wave_field(p, 9.81);
+  ASSERT_GT(world.waves.n, 0);
+  double to_jonswap = 0.0, to_pm = 0.0;
+  for (int i = 0; i < world.waves.n; ++i) {
+    to_jonswap += std::abs(world.waves.omega[i] - jonswap.omega[i]);
+    to_pm += std::abs(world.waves.omega[i] - pm.omega[i]);
+  }
+  EXPECT_LT(to_jonswap, 0.2 * to_pm) << "the field kept the Pierson-Moskowitz frequencies";
+}
+
 TEST(Weather, RecordDrivenWindReplaysTheRecordAndRejectsMeanChanges) {
   auto series = std::make_shared<WindSeries>();
   series->records = {{0.0, deg2rad(180.0), 4.0, -1.0}, {100.0, deg2rad(200.0), 6.0, -1.0}};
