@@ -25,7 +25,8 @@ TrainResult train(const TrainOptions& o, const AgentConfig& config) {
   TrainLogger log(o.out_dir, o.env_id, o.resume, o.quiet);
   const auto t0 = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  EpisodeSink sink = [&](const EpisodeEnd& e) { log.episode(e, elapsed()); };
+  const auto run_wall = [&] { return log.wall_offset_s() + elapsed(); };  // the run's, over its resumes
+  EpisodeSink sink = [&](const EpisodeEnd& e) { log.episode(e, run_wall()); };
   auto algo = o.algo == "ppo" ? make_ppo(config, env, o.seed, sink) : make_sac(config, env, o.seed, sink);
   if (o.resume) {
     if (!std::filesystem::exists(checkpoint)) throw std::runtime_error("nothing to resume: no " + checkpoint);
@@ -47,21 +48,26 @@ TrainResult train(const TrainOptions& o, const AgentConfig& config) {
   }
   const long every = config.checkpoint_every > 0 ? config.checkpoint_every : std::max(1L, o.total_steps / 10);
   long next_checkpoint = (algo->timesteps() / every + 1) * every;
+  const auto save_checkpoint = [&] {  // the algorithm's state and the logs' (checkpoint.log)
+    algo->save_checkpoint(checkpoint);
+    log.save_state(o.out_dir + "/checkpoint.log", run_wall());
+  };
   while (algo->timesteps() < o.total_steps) {
     const Stats stats = algo->iterate(o.total_steps);
     const double wall = elapsed();
-    log.progress(algo->timesteps(), o.total_steps, wall,
+    log.progress(algo->timesteps(), o.total_steps, log.wall_offset_s() + wall,
                  static_cast<double>(algo->timesteps() - start_steps) / std::max(wall, 1e-9), stats);
     if (algo->timesteps() >= next_checkpoint && algo->timesteps() < o.total_steps) {
-      algo->save_checkpoint(checkpoint);
+      save_checkpoint();
       next_checkpoint = (algo->timesteps() / every + 1) * every;
     }
   }
   log.finish();
-  algo->save_checkpoint(checkpoint);
+  save_checkpoint();
   algo->export_policy(o.out_dir + "/policy.pt", o.env_id);
 
   r.timesteps = algo->timesteps();
+  r.steps_this_run = algo->timesteps() - start_steps;
   r.wall_s = elapsed();
   r.episodes = log.window().episodes();
   r.mean_return = log.window().mean_return();

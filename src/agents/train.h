@@ -26,6 +26,7 @@ struct TrainOptions {
 
 struct TrainResult {
   long timesteps = 0;        ///< the warm start's included
+  long steps_this_run = 0;   ///< of this invocation (a resumed run's new steps), the warm start's included
   double wall_s = 0.0;       ///< of this invocation, the warm start's included
   WarmStartResult warm_start;  ///< teacher_steps 0: none (or resumed)
   int episodes = 0;

@@ -28,6 +28,29 @@ hdr = open(f"{d}/progress.csv").readline().strip().split(",")
 for k in ("timesteps", "fps", "ep_rew_mean", "success_rate", "value_loss", "approx_kl", "clip_fraction", "entropy_loss"):
     assert k in hdr, (k, hdr)
 PY
+# the resumed run's logs and statistics are those of one straight run: the
+# episode window comes back with the checkpoint (checkpoint.log), and the rows
+# written after the checkpoint are cut and written again (SAC on Pendulum, no
+# schedule over the total: 1000 steps, then resumed to 1400)
+printf 'version: 1\nalgo: sac\nnum_envs: 1\nnet: {pi: [16, 16], critic: [16, 16]}\nsac: {batch_size: 32, learning_starts: 100}\n' > "$TMP/sac_small.yaml"
+expect_rc 0 "$BRISA" train --env Pendulum-v1 --config "$TMP/sac_small.yaml" --steps 1000 --seed 3 --out "$TMP/part" --quiet
+printf 'junk row\n' >> "$TMP/part/monitor.csv"  # as if the run had gone on past its checkpoint
+expect_rc 0 "$BRISA" train --resume "$TMP/part" --steps 1400 --quiet
+expect_rc 0 "$BRISA" train --env Pendulum-v1 --config "$TMP/sac_small.yaml" --steps 1400 --seed 3 --out "$TMP/whole" --quiet
+"$PY" - "$TMP/part" "$TMP/whole" <<'PY' || fail "a resumed run's logs differ from a straight run's"
+import csv, json, sys
+a, b = sys.argv[1:3]
+ta, tb = (json.load(open(f"{d}/train.json")) for d in (a, b))
+for k in ("steps", "train_episodes", "train_mean_return_last100", "train_mean_length_last100", "train_success_rate_last100"):
+    assert ta[k] == tb[k], (k, ta[k], tb[k])
+def rows(path, drop):
+    r = list(csv.DictReader([l for l in open(path).read().splitlines() if not l.startswith("#")]))
+    return [{k: v for k, v in x.items() if k not in drop} for x in r]
+assert rows(f"{a}/monitor.csv", {"t"}) == rows(f"{b}/monitor.csv", {"t"}), "monitor.csv"
+assert rows(f"{a}/progress.csv", {"time_s", "fps"}) == rows(f"{b}/progress.csv", {"time_s", "fps"}), "progress.csv"
+t = [float(x["t"]) for x in csv.DictReader([l for l in open(f"{a}/monitor.csv").read().splitlines() if not l.startswith("#")])]
+assert all(u <= v for u, v in zip(t, t[1:])), "monitor.csv's t goes back at the resume"
+PY
 
 expect_rc 0 "$BRISA" train --env Pendulum-v1 --algo sac --steps 300 --seed 1 --out "$TMP/sac" --quiet
 head -1 "$TMP/sac/progress.csv" | grep -q "critic_loss" || fail "SAC progress.csv has no critic_loss"

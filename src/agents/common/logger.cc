@@ -5,7 +5,11 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iterator>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
 
 namespace brisa::agents {
@@ -33,13 +37,77 @@ void EpisodeWindow::add(const EpisodeEnd& e) {
   if (returns_.size() > kWindow) returns_.pop_front(), lengths_.pop_front(), successes_.pop_front();
   ++total_;
 }
+std::string EpisodeWindow::text() const {
+  std::string t = "episodes " + std::to_string(total_) + " " + std::to_string(returns_.size()) + "\n";
+  char buf[96];
+  for (std::size_t i = 0; i < returns_.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", returns_[i], lengths_[i], successes_[i]);
+    t += buf;
+  }
+  return t;
+}
+
+bool EpisodeWindow::read(const std::string& text) {
+  std::istringstream in(text);
+  std::string word;
+  std::size_t n = 0;
+  int total = 0;
+  if (!(in >> word >> total >> n) || word != "episodes" || total < 0 || n > kWindow ||
+      n > static_cast<std::size_t>(total))
+    return false;
+  EpisodeWindow w;
+  w.total_ = total;
+  for (std::size_t i = 0; i < n; ++i) {
+    double r = 0, l = 0, s = 0;
+    if (!(in >> r >> l >> s)) return false;
+    w.returns_.push_back(r), w.lengths_.push_back(l), w.successes_.push_back(s);
+  }
+  *this = w;
+  return true;
+}
+
 double EpisodeWindow::mean_return() const { return mean(returns_); }
 double EpisodeWindow::mean_length() const { return mean(lengths_); }
 double EpisodeWindow::success_rate() const { return mean(successes_); }
 
+namespace {
+
+// DIR/checkpoint.log: "wall_s W", "monitor_bytes M", "progress_bytes P", then the window.
+struct LogState {
+  double wall_s = 0.0;
+  std::uintmax_t monitor_bytes = 0, progress_bytes = 0;
+  EpisodeWindow window;
+};
+
+bool read_state(const std::string& path, LogState& st) {
+  std::ifstream f(path);
+  if (!f) return false;
+  std::stringstream all;
+  all << f.rdbuf();
+  std::istringstream in(all.str());
+  std::string a, b, c;
+  if (!(in >> a >> st.wall_s >> b >> st.monitor_bytes >> c >> st.progress_bytes) || a != "wall_s" ||
+      b != "monitor_bytes" || c != "progress_bytes")
+    return false;
+  std::string rest((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return st.window.read(rest);
+}
+
+}  // namespace
+
 TrainLogger::TrainLogger(const std::string& dir, const std::string& env_id, bool append, bool quiet)
     : tty_(isatty(fileno(stderr)) != 0), quiet_(quiet) {
   const std::string monitor = dir + "/monitor.csv", progress = dir + "/progress.csv";
+  monitor_path_ = monitor, progress_path_ = progress;
+  LogState st;
+  if (append && read_state(dir + "/checkpoint.log", st) && std::filesystem::exists(monitor) &&
+      std::filesystem::exists(progress) && std::filesystem::file_size(monitor) >= st.monitor_bytes &&
+      std::filesystem::file_size(progress) >= st.progress_bytes) {
+    std::filesystem::resize_file(monitor, st.monitor_bytes);  // rows after the checkpoint come again
+    std::filesystem::resize_file(progress, st.progress_bytes);
+    window_ = st.window;
+    wall_offset_s_ = st.wall_s;
+  }
   const bool had_monitor = append && std::filesystem::exists(monitor);
   monitor_ = open_csv(monitor, append);
   if (!had_monitor) {
@@ -90,6 +158,20 @@ void TrainLogger::progress(long timesteps, long total, double wall_s, double fps
                  timesteps, total, pct, fps, window_.mean_return(), 100.0 * window_.success_rate(), wall_s);
     last_line_s_ = wall_s;
   }
+}
+
+void TrainLogger::save_state(const std::string& path, double wall_s) {
+  std::fflush(monitor_);
+  std::fflush(progress_);
+  const auto m = std::filesystem::file_size(monitor_path_), p = std::filesystem::file_size(progress_path_);
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << "wall_s " << std::setprecision(17) << wall_s << "\nmonitor_bytes " << m << "\nprogress_bytes " << p << "\n"
+      << window_.text();
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+  }
+  std::filesystem::rename(tmp, path);
 }
 
 void TrainLogger::finish() {

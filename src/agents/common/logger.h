@@ -19,6 +19,10 @@ using Stats = std::vector<std::pair<std::string, double>>;
 class EpisodeWindow {
  public:
   void add(const EpisodeEnd& e);
+  /// The window as text (a checkpoint's log state), and back; read() returns
+  /// false on a malformed text.
+  std::string text() const;
+  bool read(const std::string& text);
   int episodes() const { return total_; }
   bool empty() const { return returns_.empty(); }
   double mean_return() const;
@@ -32,7 +36,9 @@ class EpisodeWindow {
 
 class TrainLogger {
  public:
-  /// Opens (append = resume) DIR/monitor.csv and DIR/progress.csv.
+  /// Opens (append = resume) DIR/monitor.csv and DIR/progress.csv. Resuming
+  /// with DIR/checkpoint.log, it cuts both files back to the checkpoint (the
+  /// rows after it are written again, the same) and restores the window.
   TrainLogger(const std::string& dir, const std::string& env_id, bool append, bool quiet);
   ~TrainLogger();
   TrainLogger(const TrainLogger&) = delete;
@@ -46,11 +52,21 @@ class TrainLogger {
   void finish();
   const EpisodeWindow& window() const { return window_; }
 
+  /// Writes what a checkpoint needs to resume the logs exactly (the episode
+  /// window, the run's wall time, the lengths of both CSVs) to `path`
+  /// (DIR/checkpoint.log, next to checkpoint.pt).
+  void save_state(const std::string& path, double wall_s);
+  /// Wall time of the run before this invocation (a resumed run's
+  /// checkpoint.log; 0 otherwise): monitor.csv's t and progress.csv's time_s go on from it.
+  double wall_offset_s() const { return wall_offset_s_; }
+
  private:
   std::FILE* monitor_ = nullptr;
   std::FILE* progress_ = nullptr;
+  std::string monitor_path_, progress_path_;
   std::vector<std::string> columns_;
   EpisodeWindow window_;
+  double wall_offset_s_ = 0.0;
   bool tty_ = false, quiet_ = false;
   double last_line_s_ = -1e9;
 };

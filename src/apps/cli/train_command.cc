@@ -156,9 +156,10 @@ int run_train(TrainArgs a, const CLI::App& cmd) {
   write_text_file(out + "/train.json", j.dump(2) + "\n");
   const std::string plot = plot_learning_curve(out);
   if (!plot.empty()) print_warning("no learning_curve.png: " + plot);
-  std::printf("trained %s on %s: %ld steps in %.1f s (%.0f steps/s); last 100 episodes: return %.3f, success %.1f %%\n",
-              a.algo.c_str(), a.env.c_str(), r.timesteps, r.wall_s,
-              static_cast<double>(r.timesteps) / std::max(r.wall_s, 1e-9), r.mean_return, 100.0 * r.success_rate);
+  std::printf("trained %s on %s: %ld steps, %ld of them in %.1f s (%.0f steps/s); last 100 episodes: return %.3f, "
+              "success %.1f %%\n",
+              a.algo.c_str(), a.env.c_str(), r.timesteps, r.steps_this_run, r.wall_s,
+              static_cast<double>(r.steps_this_run) / std::max(r.wall_s, 1e-9), r.mean_return, 100.0 * r.success_rate);
   std::printf("policy: %s/policy.pt\n", out.c_str());
   return kOk;
 }
