@@ -42,20 +42,19 @@ def test_python_torch_and_cpp_give_the_same_episodes(trained):
     r = subprocess.run([CLI, "eval", "--env", "Eboat63-v0", "--policy", str(trained), "--episodes", str(episodes),
                         "--seed", str(seed), "--json"], check=True, capture_output=True, text=True)
     cpp = json.loads(r.stdout)
-    # brisa eval runs these 4 episodes as one batch of 4 envs (episode j
-    # reset with seed + j; an ended env's row keeps its last observation).
-    # The same batches here: BLAS rounding depends on the batch shape.
+    # brisa eval runs these 4 episodes side by side (episode j reset with
+    # seed + j) and a TorchScript policy on one observation at a time (BLAS
+    # rounding depends on the batch shape): the same here.
     p = brisa.load_policy(str(trained))
     envs = [brisa.make("Eboat63-v0") for _ in range(episodes)]
     obs = np.stack([e.reset(seed=seed + j)[0] for j, e in enumerate(envs)])
     running = [True] * episodes
     returns, lengths = [0.0] * episodes, [0] * episodes
     while any(running):
-        actions = p(obs)
         for j, e in enumerate(envs):
             if not running[j]:
                 continue
-            obs[j], _, terminated, truncated, info = e.step(actions[j])
+            obs[j], _, terminated, truncated, info = e.step(p(obs[j:j + 1])[0])
             lengths[j] += 1
             if terminated or truncated:
                 running[j] = False
