@@ -28,6 +28,10 @@ HullFootprint::HullFootprint(const Vec2* body_vertices, int n) {
       throw std::invalid_argument("hull footprint: vertex " + std::to_string(i) + " is not finite");
     v_[i] = body_vertices[i];
   }
+  for (int i = 0; i < n; ++i)
+    if (v_[i] == v_[(i + 1) % n])
+      throw std::invalid_argument("hull footprint: vertex " + std::to_string((i + 1) % n) + " repeats vertex " +
+                                  std::to_string(i));
   n_ = n;
   if (signed_area(v_.data(), n) < 0.0) std::reverse(v_.begin(), v_.begin() + n);
   min_width_ = INFINITY;

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "core/units.h"
 #include "sim/world/footprint.h"
@@ -117,6 +118,13 @@ TEST(HullFootprint, RejectsConcaveOrNonFiniteOutlines) {
   EXPECT_THROW(HullFootprint(dart, 4), std::invalid_argument);
   const Vec2 nan[] = {{1, 0}, {0, NAN}, {-1, 0}};
   EXPECT_THROW(HullFootprint(nan, 3), std::invalid_argument);
+  const Vec2 repeated[] = {{1, 0}, {0, 1}, {0, 1}, {-1, 0}, {0, -1}};  // was "not convex at vertex 0"
+  try {
+    HullFootprint h(repeated, 5);
+    ADD_FAILURE() << "a repeated vertex was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("vertex 2 repeats vertex 1"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
