@@ -39,8 +39,9 @@ def overrides_arg(text: str) -> dict:
         raise argparse.ArgumentTypeError(f"not JSON ({e}); e.g. '{{\"physics_dt_s\": 0.02}}'") from None
     if not isinstance(value, dict):
         raise argparse.ArgumentTypeError("must be a JSON object of task-file keys, e.g. '{\"physics_dt_s\": 0.02}'")
-    if "num_threads" in value:
-        raise argparse.ArgumentTypeError("num_threads is not a task-file key (use --threads)")
+    for key, instead in (("num_threads", "use --threads"), ("seed", "the bench resets with seed 0")):
+        if key in value:
+            raise argparse.ArgumentTypeError(f"{key} is not a task-file key ({instead})")
     return value
 
 

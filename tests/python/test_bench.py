@@ -28,6 +28,7 @@ def test_command_line_prints_one_json_object_with_the_overrides():
     ("[1]", 2, "must be a JSON object"),
     ("{physics_dt_s: 0.02}", 2, "not JSON"),
     ('{"num_threads": 1}', 2, "use --threads"),
+    ('{"seed": 5}', 2, "seed is not a task-file key"),  # it was taken as make_vec's seed
     ('{"no_such_key": 1}', 3, "no_such_key"),
 ])
 def test_bad_overrides_are_clear_errors(text, code, message):
