@@ -16,6 +16,9 @@ namespace {
 
 std::string level_label(int level) { return "level " + std::to_string(level); }
 
+// The larger of two values, NaN if either is (std::max(a, NaN) is a).
+double larger_or_nan(double a, double b) { return std::isnan(a) || std::isnan(b) ? std::nan("") : std::max(a, b); }
+
 }  // namespace
 
 Experiment acceleration(const Context& c) {
@@ -62,13 +65,6 @@ Experiment acceleration(const Context& c) {
   e.panels = {vs_t, vs_d};
   return e;
 }
-
-namespace {
-
-// The larger of two values, NaN if either is (std::max(a, NaN) is a).
-double larger_or_nan(double a, double b) { return std::isnan(a) || std::isnan(b) ? std::nan("") : std::max(a, b); }
-
-}  // namespace
 
 Experiment turning(const Context& c) {
   Experiment e{"turning", "Turning from rest, rudder +-60 deg, 15 s per level", "paper Fig. 21", "", {}, {}, {}};

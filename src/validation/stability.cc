@@ -85,14 +85,9 @@ Experiment stability(const Context& c) {
   }
   e.values = {{"max_gz", max_gz, "m"}, {"angle_of_max_gz", max_angle, "deg"},
               {"angle_of_vanishing_stability", std::isnan(vanish) ? 180.0 : vanish, "deg"}};
-  double least_gz = std::nan("");  // the smallest GZ over 0 < heel <= 60 deg (NaN if any is)
-  bool any_nan = false;
-  for (std::size_t i = 1; i < gz.x.size(); ++i) {
-    if (gz.x[i] > 60.0) continue;
-    any_nan = any_nan || std::isnan(gz.y[i]);
-    least_gz = i == 1 ? gz.y[i] : std::min(least_gz, gz.y[i]);
-  }
-  if (any_nan) least_gz = std::nan("");
+  double least_gz = INFINITY;  // the smallest GZ over 0 < heel <= 60 deg; a NaN stays (std::min keeps its first)
+  for (std::size_t i = 1; i < gz.x.size(); ++i)
+    if (gz.x[i] <= 60.0) least_gz = std::isnan(gz.y[i]) ? gz.y[i] : std::min(least_gz, gz.y[i]);
   e.checks.push_back(rule("stability.gz_positive_to_60deg", "core issue (no capsize at 30 kn: |roll| < 60 deg)",
                           least_gz, "m", "GZ > 0 for 0 < heel <= 60 deg (the smallest)", least_gz > 0.0));
   e.checks.push_back(in_range("stability.angle_of_max_gz", "naval architecture (max GZ of a ballasted keelboat)",

@@ -80,17 +80,12 @@ struct LogState {
 };
 
 bool read_state(const std::string& path, LogState& st) {
-  std::ifstream f(path);
-  if (!f) return false;
-  std::stringstream all;
-  all << f.rdbuf();
-  std::istringstream in(all.str());
+  std::ifstream in(path);
   std::string a, b, c;
   if (!(in >> a >> st.wall_s >> b >> st.monitor_bytes >> c >> st.progress_bytes) || a != "wall_s" ||
       b != "monitor_bytes" || c != "progress_bytes")
     return false;
-  std::string rest((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return st.window.read(rest);
+  return st.window.read(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
 }
 
 }  // namespace
