@@ -50,7 +50,27 @@ assert rows(f"{a}/monitor.csv", {"t"}) == rows(f"{b}/monitor.csv", {"t"}), "moni
 assert rows(f"{a}/progress.csv", {"time_s", "fps"}) == rows(f"{b}/progress.csv", {"time_s", "fps"}), "progress.csv"
 t = [float(x["t"]) for x in csv.DictReader([l for l in open(f"{a}/monitor.csv").read().splitlines() if not l.startswith("#")])]
 assert all(u <= v for u, v in zip(t, t[1:])), "monitor.csv's t goes back at the resume"
+run = json.load(open(f"{a}/run.json"))  # the first run's record, and the resume's
+assert run["steps"] == 1000 and [r["steps"] for r in run["resumes"]] == [1400], run
+assert "--resume" in run["resumes"][0]["command"], run
 PY
+
+# a fresh run into an earlier run's directory replaces its files: no stale
+# checkpoint survives for a later --resume to take up; a foreign file there
+# makes train refuse (exit 2) before it writes anything
+printf 'old\n' > "$TMP/part/checkpoint.pt.tmp"
+expect_rc 0 "$BRISA" train --env CartPole-v1 --config ppo_cartpole --steps 64 --seed 1 --out "$TMP/part" --quiet
+"$PY" - "$TMP/part" <<'PY' || fail "a fresh run kept an earlier run's files"
+import json, os, sys
+d = sys.argv[1]
+run, tr = json.load(open(f"{d}/run.json")), json.load(open(f"{d}/train.json"))
+assert run["env"] == "CartPole-v1" and "resumes" not in run, run
+assert tr["env"] == "CartPole-v1" and tr["algo"] == "ppo", tr
+assert not os.path.exists(f"{d}/checkpoint.pt.tmp"), "the stale temporary is still there"
+PY
+printf 'mine\n' > "$TMP/part/notes.txt"
+expect_rc 2 "$BRISA" train --env CartPole-v1 --config ppo_cartpole --steps 64 --seed 1 --out "$TMP/part" --quiet
+grep -q "^mine" "$TMP/part/notes.txt" && [ -e "$TMP/part/policy.pt" ] || fail "a refused train touched --out"
 
 expect_rc 0 "$BRISA" train --env Pendulum-v1 --algo sac --steps 300 --seed 1 --out "$TMP/sac" --quiet
 head -1 "$TMP/sac/progress.csv" | grep -q "critic_loss" || fail "SAC progress.csv has no critic_loss"

@@ -39,7 +39,8 @@ std::string not_a_directory_problem(const fs::path& dir) {
   return fs::exists(st) && !fs::is_directory(st) ? "--out " + dir.string() + " exists and is not a directory" : "";
 }
 
-std::string output_dir_problem(const fs::path& dir) {
+std::string output_dir_problem(const fs::path& dir, const std::vector<std::string>& outputs,
+                               const std::string& command) {
   const std::string name = dir.filename().string();
   if (name.empty() || name == "." || name == ".." || dir == "/")
     return "--out '" + dir.string() + "' must name a directory to create or replace";
@@ -48,12 +49,16 @@ std::string output_dir_problem(const fs::path& dir) {
   if (!fs::exists(fs::symlink_status(dir, ec))) return "";
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
-    if (std::find(kSimOutputFiles.begin(), kSimOutputFiles.end(), name) == kSimOutputFiles.end())
-      return "refusing to replace --out " + dir.string() + ": it holds '" + name +
-             "', which brisa sim did not write (choose another directory or empty it)";
+    if (std::find(outputs.begin(), outputs.end(), name) == outputs.end())
+      return "refusing to replace --out " + dir.string() + ": it holds '" + name + "', which " + command +
+             " did not write (choose another directory or empty it)";
   }
   if (ec) return "cannot read --out " + dir.string() + ": " + ec.message();
   return "";
+}
+
+void remove_files(const fs::path& dir, const std::vector<std::string>& names) {
+  for (const std::string& name : names) fs::remove(dir / name);  // throws on a file-system error
 }
 
 StagedOutputDir::StagedOutputDir(const fs::path& target) : target_(target) {

@@ -21,8 +21,20 @@ std::filesystem::path output_dir_path(const std::string& arg);
 /// non-directory), else "": the usage error of every command's --out.
 std::string not_a_directory_problem(const std::filesystem::path& dir);
 
-/// Why DIR cannot be used as `brisa sim`'s output directory ("" when it can).
-std::string output_dir_problem(const std::filesystem::path& dir);
+/// The files `brisa train` writes (with the temporaries of its atomic writes).
+inline const std::vector<std::string> kTrainOutputFiles = {
+    "monitor.csv", "progress.csv", "checkpoint.pt", "checkpoint.pt.tmp", "checkpoint.log", "checkpoint.log.tmp",
+    "policy.pt",   "policy.pt.tmp", "run.json",     "train.json",        "learning_curve.png"};
+
+/// Why DIR cannot be `command`'s output directory ("" when it can): DIR
+/// names ".", ".." or "/", is not a directory, or holds a file that is not
+/// one of `outputs` (the files `command` writes).
+std::string output_dir_problem(const std::filesystem::path& dir, const std::vector<std::string>& outputs,
+                               const std::string& command);
+/// The same for `brisa sim` (kSimOutputFiles).
+inline std::string output_dir_problem(const std::filesystem::path& dir) {
+  return output_dir_problem(dir, kSimOutputFiles, "brisa sim");
+}
 
 class StagedOutputDir {
  public:
@@ -45,6 +57,9 @@ class StagedOutputDir {
   std::vector<std::filesystem::path> created_parents_;  // deepest first
   bool committed_ = false;
 };
+
+/// Removes DIR/name for each of `names` that exists (DIR itself stays).
+void remove_files(const std::filesystem::path& dir, const std::vector<std::string>& names);
 
 /// Writes a whole file; throws std::runtime_error on failure.
 void write_text_file(const std::filesystem::path& path, const std::string& text);

@@ -54,6 +54,17 @@ void merge_run_file(TrainArgs& a, const CLI::App& cmd) {
   take("--overrides", "overrides", a.overrides);
 }
 
+// Appends this invocation to run.json's "resumes" (its command and --steps);
+// the first run's keys stay as they were.
+void record_resume(const std::string& path, const TrainArgs& a) {
+  std::ifstream f(path);
+  Json r = Json::parse(f, nullptr, false);  // merge_run_file() has read it
+  if (!r.is_object()) r = Json::object();
+  if (!r.contains("resumes") || !r["resumes"].is_array()) r["resumes"] = Json::array();
+  r["resumes"].push_back({{"command", a.command}, {"steps", a.steps}});
+  write_text_file(path, r.dump(2) + "\n");
+}
+
 std::string plot_learning_curve(const std::string& dir) {
   const std::string cmd = python_module_command("brisa.learning_curve '" + dir + "'");
   if (cmd.empty()) return "the Python module was not built";
@@ -109,7 +120,10 @@ int run_train(TrainArgs a, const CLI::App& cmd) {
   }
   if (a.out.empty()) a.out = "out/train/" + a.env + "_" + a.algo;
   const std::string out = output_dir_path(a.out).string();
-  if (const std::string problem = not_a_directory_problem(out); !problem.empty()) {
+  // a fresh run replaces an earlier run's files, and only those
+  const std::string problem = a.resume.empty() ? output_dir_problem(out, kTrainOutputFiles, "brisa train")
+                                               : not_a_directory_problem(out);
+  if (!problem.empty()) {
     print_error(problem);
     return kUsage;
   }
@@ -126,11 +140,14 @@ int run_train(TrainArgs a, const CLI::App& cmd) {
   o.out_dir = out;
   o.resume = !a.resume.empty();
   o.quiet = a.quiet;
+  if (!o.resume) remove_files(out, kTrainOutputFiles);  // no stale checkpoint or policy survives
   std::filesystem::create_directories(out);
   if (!o.resume) {
     Json run = {{"env", a.env}, {"algo", a.algo}, {"config", a.config}, {"steps", a.steps}, {"seed", a.seed},
                 {"num_envs", a.num_envs}, {"overrides", a.overrides}, {"command", a.command}};
     write_text_file(out + "/run.json", run.dump(2) + "\n");
+  } else {
+    record_resume(out + "/run.json", a);
   }
   std::fprintf(stderr, "train: %s on %s, %ld steps, seed %llu -> %s\n", a.algo.c_str(), a.env.c_str(), a.steps,
                static_cast<unsigned long long>(a.seed), out.c_str());
