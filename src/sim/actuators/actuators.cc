@@ -1,11 +1,23 @@
 #include "sim/actuators/actuators.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace brisa {
 
+namespace {
+
+// A non-finite command holds the actuator where it is (a servo ignoring a
+// corrupt set point); clamp() would pass the NaN on into the state.
+double held_or_clamped(double command, double position, double lo, double hi) {
+  return std::isfinite(command) ? std::clamp(command, lo, hi) : position;
+}
+
+}  // namespace
+
 ActuatorMotion rudder_motion(const BoatModel& m, double rudder_rad, double command_rad) {
-  return {rudder_rad, std::clamp(command_rad, -m.rudder_max_rad, m.rudder_max_rad), m.rudder_rate_radps};
+  return {rudder_rad, held_or_clamped(command_rad, rudder_rad, -m.rudder_max_rad, m.rudder_max_rad),
+          m.rudder_rate_radps};
 }
 
 double rudder_servo(const BoatModel& m, double rudder_rad, double command_rad, double dt) {
@@ -13,7 +25,7 @@ double rudder_servo(const BoatModel& m, double rudder_rad, double command_rad, d
 }
 
 ActuatorMotion sheet_motion(const BoatModel& m, double limit_rad, double command_rad) {
-  return {limit_rad, std::clamp(command_rad, 0.0, m.boom_max_rad), m.sheet_rate_radps};
+  return {limit_rad, held_or_clamped(command_rad, limit_rad, 0.0, m.boom_max_rad), m.sheet_rate_radps};
 }
 
 double sheet_winch(const BoatModel& m, double limit_rad, double command_rad, double dt) {

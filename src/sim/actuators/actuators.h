@@ -33,6 +33,8 @@ struct ActuatorMotion {
 };
 
 /// Rudder servo: +-max angle, constant slew rate, no overshoot (spec §6.2).
+/// A non-finite command (NaN, inf) holds the rudder where it is; so does
+/// the winch's.
 ActuatorMotion rudder_motion(const BoatModel& m, double rudder_rad, double command_rad);
 double rudder_servo(const BoatModel& m, double rudder_rad, double command_rad, double dt);
 

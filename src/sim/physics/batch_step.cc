@@ -548,7 +548,10 @@ void step_lanes(const BoatModel& m, double dt, std::span<const BatchBoat> boats)
 }  // namespace
 
 void step_batch(const BoatModel& m, double dt, std::span<const BatchBoat> boats) {
-  if (boats.size() > static_cast<std::size_t>(kBatchLanes)) boats = boats.first(kBatchLanes);
+  while (boats.size() > static_cast<std::size_t>(kBatchLanes)) {  // more boats: batches of four
+    step_lanes<Double4>(m, dt, boats.first(kBatchLanes));
+    boats = boats.subspan(kBatchLanes);
+  }
   if (boats.size() == 1)
     step_lanes<double>(m, dt, boats);
   else if (!boats.empty())

@@ -32,7 +32,8 @@ inline constexpr int kBatchLanes = 4;
 
 /// Advances each boat by dt as step() does (servo and winch at each RK4
 /// stage's time, the sheet's stop, divergence flagged and the last finite
-/// state kept); 1 to kBatchLanes boats. No StepData is written.
+/// state kept), in batches of kBatchLanes (a last batch of one runs on
+/// doubles). No StepData is written.
 void step_batch(const BoatModel& m, double dt, std::span<const BatchBoat> boats);
 
 }  // namespace brisa

@@ -55,7 +55,7 @@ void advance(const BoatState& base, const Deriv& k, double h, BoatState& out) {
 
 bool state_ok(const BoatState& s, const DivergenceLimits& lim) {
   if (!s.eta.allFinite() || !s.nu.allFinite() || !std::isfinite(s.boom_rad) ||
-      !std::isfinite(s.boom_rate_radps))
+      !std::isfinite(s.boom_rate_radps) || !std::isfinite(s.rudder_rad) || !std::isfinite(s.sheet_limit_rad))
     return false;
   return s.nu.head<3>().squaredNorm() < lim.max_speed_mps * lim.max_speed_mps &&
          s.nu.tail<3>().squaredNorm() < lim.max_rate_radps * lim.max_rate_radps &&

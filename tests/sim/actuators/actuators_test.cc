@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/units.h"
 #include "support/eboat.h"
 
@@ -21,6 +23,15 @@ TEST(Actuators, RudderSlewsAtPointFourRadPerSecondWithoutOvershoot) {
   EXPECT_DOUBLE_EQ(r, deg2rad(60.0));
   EXPECT_NEAR(steps * 0.01, deg2rad(60.0) / 0.4, 0.011);  // spec §6.2: ~2.6 s
   EXPECT_DOUBLE_EQ(rudder_servo(m, r, deg2rad(60.0), 0.01), r);
+}
+
+TEST(Actuators, ANonFiniteCommandHoldsThePosition) {
+  const BoatModel& m = eboat();
+  for (const double bad : {std::nan(""), double(INFINITY), -double(INFINITY)}) {
+    EXPECT_EQ(rudder_servo(m, 0.3, bad, 0.01), 0.3);
+    EXPECT_EQ(sheet_winch(m, 0.4, bad, 0.01), 0.4);
+    EXPECT_FALSE(rudder_motion(m, 0.3, bad).moving());
+  }
 }
 
 TEST(Actuators, SheetMovesAtPaperAlgorithm1Rate) {

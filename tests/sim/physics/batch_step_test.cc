@@ -102,6 +102,24 @@ TEST(BatchStep, ALaneDoesNotDependOnTheOtherLanes) {
   }
 }
 
+TEST(BatchStep, MoreBoatsThanLanesAreSteppedInBatches) {
+  std::array<Boat, 4> a = four_boats(), b = four_boats();
+  Boat fifth{a[1].world, a[1].state, a[1].command, {}};
+  Boat fifth_ref = fifth;
+  std::array<BatchBoat, 5> five;
+  for (int j = 0; j < 4; ++j) five[j] = BatchBoat{&a[j].world, &a[j].command, &a[j].state, &a[j].track};
+  five[4] = BatchBoat{&fifth.world, &fifth.command, &fifth.state, &fifth.track};
+  const BatchBoat alone{&fifth_ref.world, &fifth_ref.command, &fifth_ref.state, &fifth_ref.track};
+  for (int k = 0; k < 50; ++k) {
+    step_batch(eboat(), 0.01, five);
+    step_all(b, 0.01, 4);
+    step_batch(eboat(), 0.01, std::span<const BatchBoat>(&alone, 1));
+  }
+  for (int j = 0; j < 4; ++j) EXPECT_EQ(a[j].state.eta, b[j].state.eta) << "boat " << j;
+  EXPECT_EQ(fifth.state.eta, fifth_ref.state.eta);
+  EXPECT_GT(fifth.state.time_s, 0.49);
+}
+
 TEST(BatchStep, ADivergedBoatIsFlaggedAndTheOthersGoOn) {
   std::array<Boat, 4> b = four_boats(), ref = four_boats();
   b[2].state.nu[0] = std::numeric_limits<double>::quiet_NaN();  // a bad state handed in

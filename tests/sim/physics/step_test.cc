@@ -30,6 +30,35 @@ TEST(Step, NonFiniteStateIsFlaggedNotCrashed) {
   EXPECT_EQ(sim.state().time_s, t);
 }
 
+TEST(Step, ANonFiniteRudderOrSheetInTheStateIsFlagged) {
+  for (int which = 0; which < 2; ++which) {
+    Simulator sim(eboat(), World{});
+    BoatState s = initial_state(eboat(), {}, 0);
+    (which == 0 ? s.rudder_rad : s.sheet_limit_rad) = std::numeric_limits<double>::quiet_NaN();
+    sim.reset(s);
+    sim.step({});
+    EXPECT_TRUE(sim.state().diverged) << which;
+  }
+}
+
+TEST(Step, ANaNCommandKeepsTheSheetStop) {
+  // the boom pressed on the sheet by a beam wind; a NaN sheet command must not
+  // lift the stop (the limit would become NaN and every comparison false)
+  Simulator sim(eboat(), wind_world(12.0, 270.0));
+  sim.reset(initial_state(eboat(), {}, 1));
+  Actuation a;
+  a.sheet_rad = deg2rad(30.0);
+  for (int i = 0; i < 1000; ++i) sim.step(a);
+  a.sheet_rad = std::numeric_limits<double>::quiet_NaN();
+  a.rudder_rad = std::numeric_limits<double>::quiet_NaN();
+  for (int i = 0; i < 200; ++i) sim.step(a);
+  const BoatState& s = sim.state();
+  EXPECT_FALSE(s.diverged);
+  EXPECT_EQ(s.sheet_limit_rad, deg2rad(30.0));
+  EXPECT_EQ(s.rudder_rad, 0.0);
+  EXPECT_LE(std::abs(s.boom_rad), deg2rad(30.0) + 1e-12);
+}
+
 TEST(Step, AStepThatBlowsUpIsFlaggedAndTheLastFiniteStateKept) {
   // dt = 5 s is far beyond RK4's stability for the 0.7 s heave period
   Simulator sim(eboat(), World{}, 5.0);
