@@ -11,7 +11,10 @@
 //  - fast_sincos(x), x in radians: Cody & Waite (1980) reduction with a
 //    three-part pi/2 (33 + 33 + 53 bits: n*hi and n*mid are exact for
 //    |n| < 2^20). |error| < 1e-15 for |x| <= 1.6e6; beyond that the
-//    reduction loses exactness gradually. NaN/inf give NaN.
+//    reduction loses exactness gradually (6.6e-10 at 1e7 without FMA), and
+//    past about 7e15 the result is wrong (the quadrant count no longer
+//    fits the rounding trick): a hard limit; callers wrap their angles.
+//    NaN/inf give NaN.
 //  - fast_sincos_quarter_turns(u) = sincos(pi/2 u): the reduction u - round(u)
 //    is exact, so it is shorter; callers that build the phase from pre-scaled
 //    coefficients (waves.cc) skip the Cody-Waite step.
@@ -215,8 +218,8 @@ inline Double4 fma_lanes(const Double4& a, const Double4& b, const Double4& c) {
 inline double fast_sin(double x) { return fast_sincos(x).sin; }
 inline double fast_cos(double x) { return fast_sincos(x).cos; }
 
-/// e^x, relative error < 1e-15 on [-708, 709]; x is clamped to that range
-/// (the result saturates at 3.3e-308 / 8.2e307, NaN stays NaN).
+/// e^x, relative error < 1e-15 on [-708, 709]; a finite x is clamped to that
+/// range (the result saturates at 3.3e-308 / 8.2e307); NaN and +-inf give NaN.
 inline double fast_exp(double x) {
   using namespace fast_trig_detail;
   // Clamp by arithmetic on 0/1 flags: a plain "x < lo ? lo : x" lets GCC thread

@@ -3,7 +3,9 @@
 // batched step. ln: x = 2^e m, m in [sqrt(1/2), sqrt(2)), ln m = 2 atanh(s)
 // with s = (m - 1)/(m + 1) (|s| <= 0.172, series to s^23); exp: y = n ln 2
 // + r, |r| <= ln(2)/2, Taylor series to r^13, times 2^n. Relative error
-// below 1e-15 for |a ln x| <= 700 (tests/core/lane_pow_test.cc); the same
+// about 4e-16 + 1.1e-16 |a ln x| (a ln x is rounded before the exp): below
+// 1e-15 for |a ln x| <= 5 (the wind profile's is < 1; tests/core/
+// lane_pow_test.cc), 4e-15 at 10, 3e-13 at 700 (review sweep); the same
 // bits per lane for double and Double4 (with the FMAs spelled out). The exp
 // is fast_exp's method (core/fast_trig.h) in Horner form on any lane type;
 // fast_exp stays double-only and Estrin-shaped, the wave field's bits.

@@ -35,7 +35,8 @@ class Rng {
   /// Uniform in [0, 1) with 53 random bits.
   double uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
 
-  /// Uniform in [lo, hi).
+  /// Uniform in [lo, hi) up to rounding: lo + (hi - lo) u may round to hi
+  /// for the largest u (probability 2^-53 per draw).
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 
   /// Standard normal N(0, 1) (Marsaglia polar method; deterministic).
@@ -59,7 +60,11 @@ class Rng {
   /// Normal with mean and standard deviation.
   double normal(double mean, double stddev) { return mean + stddev * normal(); }
 
-  bool operator==(const Rng&) const = default;
+  /// Equal when both give the same stream from here on (a spent spare
+  /// normal does not count).
+  bool operator==(const Rng& o) const {
+    return s_ == o.s_ && has_spare_ == o.has_spare_ && (!has_spare_ || spare_ == o.spare_);
+  }
 
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }

@@ -24,17 +24,17 @@ inline double wrap_pi(double a) {
 }
 
 /// Wraps an angle to [0, 2 pi) [rad]; -0 gives +0, and a tiny negative angle
-/// (whose 2 pi + a rounds to 2 pi) gives 0.
+/// (whose 2 pi + a rounds to 2 pi) gives 0. NaN and +-inf give NaN.
 inline double wrap_2pi(double a) {
   a = std::fmod(a, kTwoPi);
   if (a < 0.0) a += kTwoPi;
-  return a < kTwoPi ? a + 0.0 : 0.0;
+  return a >= kTwoPi ? 0.0 : a + 0.0;
 }
 
-/// Compass degrees [0, 360) from a heading in radians.
+/// Compass degrees [0, 360) from a heading in radians (NaN stays NaN).
 inline double compass_deg(double rad) {
   const double d = rad2deg(wrap_2pi(rad));
-  return d < 360.0 ? d : 0.0;
+  return d >= 360.0 ? 0.0 : d;
 }
 
 }  // namespace brisa

@@ -22,6 +22,14 @@ TEST(Units, Wrap2PiIsInZeroToTwoPi) {
   }
 }
 
+TEST(Units, ANonFiniteAngleStaysNotANumber) {
+  for (const double a : {std::nan(""), double(INFINITY), -double(INFINITY)}) {
+    EXPECT_TRUE(std::isnan(wrap_2pi(a))) << a;  // not 0 (north)
+    EXPECT_TRUE(std::isnan(compass_deg(a))) << a;
+    EXPECT_TRUE(std::isnan(wrap_pi(a))) << a;
+  }
+}
+
 TEST(Units, CompassDegreesAreInZeroTo360) {
   EXPECT_DOUBLE_EQ(compass_deg(kPi / 2), 90.0);
   EXPECT_DOUBLE_EQ(compass_deg(-kPi / 2), 270.0);

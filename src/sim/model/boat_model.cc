@@ -78,6 +78,24 @@ std::string short_number(double x) {
   return buf;
 }
 
+// A physical inertia tensor: principal moments >= 0, none larger than the
+// sum of the other two (triangle inequality), to 1 % of the largest: the
+// input's rounding (the E-Boat's rudder is a flat plate, Iyy = Ixx + Izz,
+// whose three-digit moments break the equality by 0.05 %).
+void check_element_inertia(const MassElement& e, std::size_t index, const std::string& file,
+                           std::vector<Diagnostic>& out) {
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(element_inertia(e.inertia_kgm2), Eigen::EigenvaluesOnly);
+  const Vec3 l = eig.eigenvalues();  // ascending
+  const double tol = 1e-2 * std::abs(l[2]);
+  std::string rule;
+  if (!(l[0] >= -tol)) rule = "a principal moment is negative (" + short_number(l[0]) + " kg m^2)";
+  else if (!(l[2] <= l[0] + l[1] + tol))
+    rule = "principal moments " + short_number(l[0]) + ", " + short_number(l[1]) + ", " + short_number(l[2]) +
+           " break the triangle inequality (no body has one moment above the sum of the other two)";
+  if (!rule.empty())
+    out.push_back({file, 0, "mass_elements[" + std::to_string(index) + "].inertia_kgm2", "", rule});
+}
+
 Foil make_foil(const FoilParams& p) {
   return {0.5 * p.fluid_density_kgm3 * p.area_m2, resample(p.table)};
 }
@@ -94,6 +112,14 @@ BoatModel compile_boat_model(const BoatParams& p, const std::string& file) {
   if (p.propeller.thrust_n.size() != n_thrust)
     errs.push_back({file, 0, "propeller.thrust_n", std::to_string(p.propeller.thrust_n.size()) + " values",
                     "needs 2 max_level + 1 = " + std::to_string(n_thrust) + " values"});
+  for (std::size_t i = 0; i < p.mass_elements.size(); ++i) check_element_inertia(p.mass_elements[i], i, file, errs);
+  constexpr std::size_t kThrustSlots = std::tuple_size_v<decltype(BoatModel::propeller_thrust)>;
+  if (p.propeller.max_level < 0 || n_thrust > kThrustSlots)
+    errs.push_back({file, 0, "propeller.max_level", std::to_string(p.propeller.max_level),
+                    "must be 0 .. " + std::to_string((kThrustSlots - 1) / 2)});
+  if (p.hydrostatics.strips_per_side < 1)
+    errs.push_back({file, 0, "hydrostatics.strips_per_side", std::to_string(p.hydrostatics.strips_per_side),
+                    "must be >= 1"});
   if (2 * p.hydrostatics.strips_per_side > BoatModel::kMaxStrips)
     errs.push_back({file, 0, "hydrostatics.strips_per_side", std::to_string(p.hydrostatics.strips_per_side),
                     "must be <= " + std::to_string(BoatModel::kMaxStrips / 2)});
@@ -129,6 +155,10 @@ BoatModel compile_boat_model(const BoatParams& p, const std::string& file) {
   m.m_rb.bottomRightCorner<3, 3>() = inertia_o;
   m.m_a.setZero();
   for (int i = 0; i < 6; ++i) m.m_a(i, i) = p.hull.added_mass[static_cast<std::size_t>(i)];
+  if (Eigen::LLT<Mat6>(m.m_rb + m.m_a).info() != Eigen::Success)
+    throw InputError({{file, 0, "mass_elements", "",
+                       "M_RB + M_A is not positive definite (the elements' inertia and hull.added_mass leave a "
+                       "direction without mass)"}});
   m.m_inv = (m.m_rb + m.m_a).inverse();
 
   for (int i = 0; i < 6; ++i) {

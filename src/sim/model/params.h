@@ -72,10 +72,10 @@ struct HullParams {
   double astern_surge_damping_factor = 1.0;    ///< surge damping multiplier when u_r < 0
 };
 template <class V> void visit(V& v, HullParams& p) {
-  v("added_mass", p.added_mass);
+  v("added_mass", p.added_mass, Rule::nonnegative());
   v("added_mass_coriolis", p.added_mass_coriolis);
-  v("linear_damping", p.linear_damping);
-  v("quadratic_damping", p.quadratic_damping);
+  v("linear_damping", p.linear_damping, Rule::nonnegative());
+  v("quadratic_damping", p.quadratic_damping, Rule::nonnegative());
   v("astern_surge_damping_factor", p.astern_surge_damping_factor, Rule::positive());
 }
 

@@ -190,6 +190,52 @@ TEST(BoatYaml, CompileProblemsPointAtTheLineOfTheirKey) {
   EXPECT_EQ(d->line, line_of(text, "thrust_n"));
 }
 
+TEST(BoatYaml, UnphysicalMassPropertiesAreRejected) {
+  // added mass and damping are positive numbers (a negative one adds energy)
+  for (const char* key : {"added_mass", "linear_damping", "quadratic_damping"}) {
+    const std::string from = std::string(key) == "added_mass"       ? "added_mass: [1, 10"
+                             : std::string(key) == "linear_damping" ? "linear_damping: [5, 20"
+                                                                    : "quadratic_damping: [10, 40";
+    const std::string to = std::string(key) == "added_mass"       ? "added_mass: [-1, 10"
+                           : std::string(key) == "linear_damping" ? "linear_damping: [-5, 20"
+                                                                  : "quadratic_damping: [-10, 40";
+    const auto ds = boat_errors(replaced(kTinyBoatYaml, from, to));
+    const auto d = find_key(ds, std::string("hull.") + key + "[0]");
+    ASSERT_TRUE(d) << key << "\n" << test::all_messages(ds);
+    EXPECT_EQ(d->rule, "must be >= 0") << key;
+  }
+  // found when the boat compiles, at the line of their key
+  struct Case {
+    std::string from, to, key, rule_start, line_of;
+  };
+  const Case cases[] = {
+      {"inertia_kgm2: [2, 8, 9, 0, 0, 0]", "inertia_kgm2: [2, 8, 11, 0, 0, 0]", "mass_elements[0].inertia_kgm2",
+       "principal moments 2, 8, 11 break the triangle inequality", "inertia_kgm2: [2, 8, 11"},
+      {"inertia_kgm2: [0.01, 0.01, 0.01, 0, 0, 0]", "inertia_kgm2: [0.01, 0.01, -0.01, 0, 0, 0]",
+       "mass_elements[1].inertia_kgm2", "a principal moment is negative", "inertia_kgm2: [0.01, 0.01, -0.01"},
+  };
+  test::TempDir dir;
+  for (const auto& c : cases) {
+    const std::string text = replaced(kTinyBoatYaml, c.from, c.to);
+    const std::string path = dir.write("tiny.yaml", text);
+    const auto ds = diagnostics_of([&] { load_boat(path); });
+    const auto d = find_key(ds, c.key);
+    ASSERT_TRUE(d) << c.to << "\n" << test::all_messages(ds);
+    EXPECT_EQ(d->rule.rfind(c.rule_start, 0), 0u) << d->rule;
+    EXPECT_EQ(d->line, line_of(text, c.line_of)) << c.to;
+  }
+  // two point masses on the z axis with no added mass in yaw: no mass about z
+  std::string text = replaced(kTinyBoatYaml, "inertia_kgm2: [2, 8, 9, 0, 0, 0]", "inertia_kgm2: [0, 0, 0, 0, 0, 0]");
+  text = replaced(text, "inertia_kgm2: [0.01, 0.01, 0.01, 0, 0, 0]", "inertia_kgm2: [0, 0, 0, 0, 0, 0]");
+  text = replaced(text, "added_mass: [1, 10, 20, 1, 2, 3]", "added_mass: [1, 10, 20, 1, 2, 0]");
+  const std::string path = dir.write("tiny.yaml", text);
+  const auto ds = diagnostics_of([&] { load_boat(path); });
+  const auto d = find_key(ds, "mass_elements");
+  ASSERT_TRUE(d) << test::all_messages(ds);
+  EXPECT_EQ(d->rule.rfind("M_RB + M_A is not positive definite", 0), 0u) << d->rule;
+  EXPECT_EQ(d->line, line_of(text, "mass_elements:"));
+}
+
 TEST(BoatYaml, BadRayScannerKeysNameTheirLineAndRule) {
   struct Case {
     std::string from, to, key, rule;
