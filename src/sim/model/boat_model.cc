@@ -186,6 +186,15 @@ BoatModel compile_boat_model(const BoatParams& p, const std::string& file) {
   m.rho_water = h.water_density_kgm3;
   m.rho_g_water = h.water_density_kgm3 * h.gravity_mps2;
   m.segment.init();
+  // it floats: the weight within the buoyancy of the strips fully immersed
+  const double weight = m.mass_kg * m.gravity;
+  const double full_buoyancy =
+      m.n_strips * m.rho_g_water * m.strip_length_m * m.strip_radius_m * m.strip_radius_m * m.segment.area_ratio(1.0);
+  if (!(weight < full_buoyancy))
+    throw InputError({{file, 0, "mass_elements", short_number(m.mass_kg) + " kg",
+                       "the boat sinks: its weight " + short_number(weight) + " N exceeds the buoyancy of its " +
+                           std::to_string(m.n_strips) + " hydrostatics strips fully immersed (" +
+                           short_number(full_buoyancy) + " N)"}});
 
   m.sail = make_foil(p.sail.foil);
   m.rudder = make_foil(p.rudder.foil);

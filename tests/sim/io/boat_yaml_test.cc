@@ -234,6 +234,13 @@ TEST(BoatYaml, UnphysicalMassPropertiesAreRejected) {
   ASSERT_TRUE(d) << test::all_messages(ds);
   EXPECT_EQ(d->rule.rfind("M_RB + M_A is not positive definite", 0), 0u) << d->rule;
   EXPECT_EQ(d->line, line_of(text, "mass_elements:"));
+  // heavier than the fully immersed strips carry: no equilibrium to start from
+  const std::string heavy = replaced(kTinyBoatYaml, "mass_kg: 20", "mass_kg: 2000");
+  const std::string heavy_path = dir.write("heavy.yaml", heavy);
+  const auto dh = find_key(diagnostics_of([&] { load_boat(heavy_path); }), "mass_elements");
+  ASSERT_TRUE(dh);
+  EXPECT_EQ(dh->value, "2005 kg");
+  EXPECT_EQ(dh->rule.rfind("the boat sinks: its weight 19669", 0), 0u) << dh->rule;
 }
 
 TEST(BoatYaml, BadRayScannerKeysNameTheirLineAndRule) {
