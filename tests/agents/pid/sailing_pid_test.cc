@@ -117,6 +117,27 @@ TEST(SailingPid, LeavesTheBeatOnceTheOtherLaylineIsOverstood) {
   EXPECT_NEAR(deg(t.course_rad), -85.0, 1e-9);
 }
 
+TEST(SailingPid, ShootsTheMarkWithinPinchDistance) {
+  const SailingPid pid;
+  const PidParams& p = pid.params();
+  // on the right-hand tack (+57), the waypoint wp deg right of the wind, d m away:
+  // within 15 m the course points up to s beta + asin(3.5 / d) when that is >= 35 deg
+  const auto course = [&](double d, double wp) {
+    PidMemory m = sailing(57, 1);
+    PidTrace t;
+    pid.step(situation(d, wp, 57, 0.8), m, &t);
+    EXPECT_EQ(t.mode, PidMode::beat) << d << " " << wp;
+    return deg(t.course_rad);
+  };
+  const double aim = 20.0 + deg(std::asin(p.aim_radius_m / 10.0));  // 40.5 deg
+  ASSERT_LT(10.0, p.pinch_distance_m);
+  EXPECT_NEAR(course(10.0, 20.0), aim, 1e-9);   // pinches to fetch it
+  EXPECT_NEAR(course(20.0, 20.0), 57.0, 1e-9);  // farther than 15 m: the beat angle
+  EXPECT_NEAR(course(10.0, 5.0), 57.0, 1e-9);   // would need 25.5 deg < 35: no pinch
+  EXPECT_NEAR(course(10.0, 45.0), 57.0, 1e-9);  // aim 65.5 deg: never below the wind
+  EXPECT_NEAR(course(p.aim_radius_m * 0.9, 20.0), 57.0, 1e-9);  // inside the aim radius
+}
+
 TEST(SailingPid, ChangesTackThroughTheWindOnlyWithSpeedElseGybes) {
   const SailingPid pid;
   // Beating on +57, the corridor edge asks for the other tack.
