@@ -39,7 +39,8 @@ def overrides_arg(text: str) -> dict:
         raise argparse.ArgumentTypeError(f"not JSON ({e}); e.g. '{{\"physics_dt_s\": 0.02}}'") from None
     if not isinstance(value, dict):
         raise argparse.ArgumentTypeError("must be a JSON object of task-file keys, e.g. '{\"physics_dt_s\": 0.02}'")
-    for key, instead in (("num_threads", "use --threads"), ("seed", "the bench resets with seed 0")):
+    for key, instead in (("num_threads", "use --threads"), ("seed", "the bench resets with seed 0"),
+                         ("num_envs", "use --num-envs"), ("task_id", "use --task")):
         if key in value:
             raise argparse.ArgumentTypeError(f"{key} is not a task-file key ({instead})")
     return value

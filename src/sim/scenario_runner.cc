@@ -123,7 +123,7 @@ bool ScenarioRunner::check_collisions(const Pose2* before, double t0_s) {
                                    : collisions_.check(obstacles_, now, s.time_s);
   if (!c.collided) return false;
   stats_.collided = true;
-  stats_.collided_at_s = s.time_s;
+  stats_.collided_at_s = c.t_s;  // the check that found it (a sub-step of a coarse step), as the point
   stats_.collision_obstacle = c.obstacle;
   stats_.collision_point_ne = c.contact.point;
   BoatState& held = sim_.mutable_state();

@@ -111,6 +111,15 @@ TEST(Sac, ResumingAFullBufferIntoAnotherSizeIsAnError) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("resume with buffer_size 300"), std::string::npos) << e.what();
   }
+  c.sac.buffer_size = 200;  // smaller: the same message (it said only "larger than buffer_size")
+  TrainVecEnv env_s(train_env_factory("Eboat63-v0"), 2, 1);
+  auto smaller = make("sac", c, env_s);
+  try {
+    smaller->load_checkpoint(ckpt);
+    ADD_FAILURE() << "a full buffer of 300 loaded into one of 200";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("resume with buffer_size 300"), std::string::npos) << e.what();
+  }
   c.sac.buffer_size = 300;
   TrainVecEnv env_c(train_env_factory("Eboat63-v0"), 2, 1);
   auto same = make("sac", c, env_c);

@@ -29,6 +29,8 @@ def test_command_line_prints_one_json_object_with_the_overrides():
     ("{physics_dt_s: 0.02}", 2, "not JSON"),
     ('{"num_threads": 1}', 2, "use --threads"),
     ('{"seed": 5}', 2, "seed is not a task-file key"),  # it was taken as make_vec's seed
+    ('{"num_envs": 3}', 2, "use --num-envs"),  # make_vec's own arguments: a TypeError before
+    ('{"task_id": "x"}', 2, "use --task"),
     ('{"no_such_key": 1}', 3, "no_such_key"),
 ])
 def test_bad_overrides_are_clear_errors(text, code, message):

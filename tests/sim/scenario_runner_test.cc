@@ -206,8 +206,15 @@ TEST(ScenarioRunner, AFastObstacleDoesNotPassThroughTheBoatAtACoarseStep) {
   RunStats st;
   run_rows(s, &st);
   ASSERT_TRUE(st.collided);
-  // its east face reaches the hull's port side (-0.48 m) at (6.6 - 0.1 - 0.48) / 12 = 0.50 s
-  EXPECT_NEAR(st.collided_at_s, 0.5, 0.1 + 1e-9);
+  // its east face reaches the hull's port side (-0.48 m) at (6.6 - 0.1 - 0.48) / 12 = 0.50 s.
+  // The contact's time and point are those of the sub-step that found it (three per 0.1 s
+  // step: 0.4 m of the vessel's travel, under half the hull's 0.96 m width), not the step's
+  // end (0.6 s, where the face is 1.2 m past the port side)
+  EXPECT_GE(st.collided_at_s, 0.5);
+  EXPECT_LE(st.collided_at_s, 0.5 + 0.1 / 3 + 1e-9);
+  const double face_e = -6.6 + 0.1 + 12.0 * st.collided_at_s;  // the face at that time
+  EXPECT_GE(st.collision_point_ne.y(), -0.48 - 1e-9);
+  EXPECT_LE(st.collision_point_ne.y(), face_e + 1e-9);
 }
 
 // A boat that starts in contact is stopped at once: the t = 0 row is the last.

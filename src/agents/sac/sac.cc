@@ -167,26 +167,32 @@ class Sac final : public Algorithm {
     timesteps_ = static_cast<long>(read_scalar(a, "timesteps"));
     steps_ = static_cast<long>(read_scalar(a, "steps"));
     n_updates_ = static_cast<long>(read_scalar(a, "n_updates"));
-    auto fill = [&](const std::string& key, std::vector<float>& dst) {
+    const auto read_floats = [&](const std::string& key) {
       torch::Tensor t;
       a.read(key, t);
       std::vector<float> v;
       from_tensor(t, v);
-      if (v.size() > dst.size()) throw std::runtime_error(path + ": replay buffer larger than buffer_size");
-      std::copy(v.begin(), v.end(), dst.begin());
-      return v.size();
+      return v;
     };
-    fill("buffer.obs", buffer_.observations);
-    fill("buffer.next_obs", buffer_.next_observations);
-    fill("buffer.actions", buffer_.actions);
-    const auto rows = static_cast<long>(fill("buffer.rewards", buffer_.rewards));
-    fill("buffer.dones", buffer_.dones);
+    const std::vector<float> rewards = read_floats("buffer.rewards");
+    const auto rows = static_cast<long>(rewards.size());
     const bool full = read_scalar(a, "buffer.full") > 0.5;
-    // a full ring of another size would sample slots never written (or drop some)
-    if (full && rows != buffer_.capacity())
-      throw std::runtime_error(path + ": the replay buffer was full at " + std::to_string(rows) +
-                               " transitions and buffer_size is now " + std::to_string(buffer_.capacity()) +
-                               ": resume with buffer_size " + std::to_string(rows));
+    // a full ring of another size would sample slots never written (or drop
+    // some); a smaller buffer cannot hold what was stored
+    if ((full && rows != buffer_.capacity()) || rows > buffer_.capacity())
+      throw std::runtime_error(path + ": the replay buffer " + (full ? "was full at " : "holds ") +
+                               std::to_string(rows) + " transitions and buffer_size is now " +
+                               std::to_string(buffer_.capacity()) + ": resume with buffer_size " +
+                               (full ? "" : ">= ") + std::to_string(rows));
+    auto fill = [&](const std::vector<float>& v, std::vector<float>& dst) {
+      if (v.size() > dst.size()) throw std::runtime_error(path + ": replay buffer rows do not match buffer_size");
+      std::copy(v.begin(), v.end(), dst.begin());
+    };
+    fill(read_floats("buffer.obs"), buffer_.observations);
+    fill(read_floats("buffer.next_obs"), buffer_.next_observations);
+    fill(read_floats("buffer.actions"), buffer_.actions);
+    fill(rewards, buffer_.rewards);
+    fill(read_floats("buffer.dones"), buffer_.dones);
     buffer_.set_position(static_cast<int>(read_scalar(a, "buffer.pos")), full);
     read_norm(a, obs_filter_.norm());
     read_generator(a, gen_);
