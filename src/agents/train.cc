@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 #include <thread>
 
@@ -19,19 +20,25 @@ TrainResult train(const TrainOptions& o, const AgentConfig& config) {
   const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int threads = o.threads > 0 ? o.threads : std::min(num_envs, hw);
   TrainVecEnv env(train_env_factory(o.env_id, o.overrides), num_envs, threads);
-  std::filesystem::create_directories(o.out_dir);
   const std::string checkpoint = o.out_dir + "/checkpoint.pt";
 
-  TrainLogger log(o.out_dir, o.env_id, o.resume, o.quiet);
+  // The envs, the algorithm and the checkpoint first: an error there leaves
+  // the run directory as it was.
+  std::unique_ptr<TrainLogger> log;
   const auto t0 = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  const auto run_wall = [&] { return log.wall_offset_s() + elapsed(); };  // the run's, over its resumes
-  EpisodeSink sink = [&](const EpisodeEnd& e) { log.episode(e, run_wall()); };
+  const auto run_wall = [&] { return log->wall_offset_s() + elapsed(); };  // the run's, over its resumes
+  EpisodeSink sink = [&](const EpisodeEnd& e) {
+    if (log) log->episode(e, run_wall());
+  };
   auto algo = o.algo == "ppo" ? make_ppo(config, env, o.seed, sink) : make_sac(config, env, o.seed, sink);
   if (o.resume) {
     if (!std::filesystem::exists(checkpoint)) throw std::runtime_error("nothing to resume: no " + checkpoint);
     algo->load_checkpoint(checkpoint);
   }
+  if (o.before_writing) o.before_writing();
+  std::filesystem::create_directories(o.out_dir);
+  log = std::make_unique<TrainLogger>(o.out_dir, o.env_id, o.resume, o.quiet, algo->timesteps());
   const long start_steps = algo->timesteps();
   TrainResult r;
   if (config.warm_start.enabled() && !o.resume) {
@@ -50,29 +57,29 @@ TrainResult train(const TrainOptions& o, const AgentConfig& config) {
   long next_checkpoint = (algo->timesteps() / every + 1) * every;
   const auto save_checkpoint = [&] {  // the algorithm's state and the logs' (checkpoint.log)
     algo->save_checkpoint(checkpoint);
-    log.save_state(o.out_dir + "/checkpoint.log", run_wall());
+    log->save_state(o.out_dir + "/checkpoint.log", algo->timesteps(), run_wall());
   };
   while (algo->timesteps() < o.total_steps) {
     const Stats stats = algo->iterate(o.total_steps);
     const double wall = elapsed();
-    log.progress(algo->timesteps(), o.total_steps, log.wall_offset_s() + wall,
+    log->progress(algo->timesteps(), o.total_steps, log->wall_offset_s() + wall,
                  static_cast<double>(algo->timesteps() - start_steps) / std::max(wall, 1e-9), stats);
     if (algo->timesteps() >= next_checkpoint && algo->timesteps() < o.total_steps) {
       save_checkpoint();
       next_checkpoint = (algo->timesteps() / every + 1) * every;
     }
   }
-  log.finish();
+  log->finish();
   save_checkpoint();
   algo->export_policy(o.out_dir + "/policy.pt", o.env_id);
 
   r.timesteps = algo->timesteps();
   r.steps_this_run = algo->timesteps() - start_steps;
   r.wall_s = elapsed();
-  r.episodes = log.window().episodes();
-  r.mean_return = log.window().mean_return();
-  r.mean_length = log.window().mean_length();
-  r.success_rate = log.window().success_rate();
+  r.episodes = log->window().episodes();
+  r.mean_return = log->window().mean_return();
+  r.mean_length = log->window().mean_length();
+  r.success_rate = log->window().success_rate();
   r.num_envs = num_envs;
   r.threads = threads;
   return r;

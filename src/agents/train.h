@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "agents/common/teacher_rollout.h"
@@ -22,6 +23,9 @@ struct TrainOptions {
   std::string out_dir;
   bool resume = false;       ///< continue from out_dir/checkpoint.pt
   bool quiet = false;
+  /// Called once the envs and the algorithm are built (and the checkpoint
+  /// loaded), before anything is written to out_dir.
+  std::function<void()> before_writing;
 };
 
 struct TrainResult {

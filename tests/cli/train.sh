@@ -68,6 +68,22 @@ assert run["env"] == "CartPole-v1" and "resumes" not in run, run
 assert tr["env"] == "CartPole-v1" and tr["algo"] == "ppo", tr
 assert not os.path.exists(f"{d}/checkpoint.pt.tmp"), "the stale temporary is still there"
 PY
+# an error found only once training is set up (SAC on a discrete task) leaves the
+# earlier run as it was; so does a resume with nothing to resume, and it is not
+# recorded in run.json
+cp "$TMP/part/train.json" "$TMP/train_before.json"
+expect_rc 1 "$BRISA" train --env CartPole-v1 --algo sac --steps 64 --out "$TMP/part" --quiet
+cmp -s "$TMP/part/train.json" "$TMP/train_before.json" && [ -e "$TMP/part/policy.pt" ] && [ -e "$TMP/part/checkpoint.pt" ] \
+  || fail "a train that failed before it began deleted the earlier run"
+mv "$TMP/part/checkpoint.pt" "$TMP/ckpt.pt"
+expect_rc 1 "$BRISA" train --resume "$TMP/part" --quiet
+grep -q resumes "$TMP/part/run.json" && fail "a failed resume was recorded in run.json"
+mv "$TMP/ckpt.pt" "$TMP/part/checkpoint.pt"
+# checkpoint.log of another step than checkpoint.pt (a run stopped between the two
+# writes): warned about, the logs are kept as they are, the run goes on
+sed -i 's/^timesteps .*/timesteps 7/' "$TMP/part/checkpoint.log"
+"$BRISA" train --resume "$TMP/part" --steps 128 --quiet 2> "$TMP/resume.err" || fail "resume with a stale checkpoint.log failed"
+grep -q "checkpoint.log is of step 7" "$TMP/resume.err" || fail "no warning about the stale checkpoint.log: $(cat "$TMP/resume.err")"
 printf 'mine\n' > "$TMP/part/notes.txt"
 expect_rc 2 "$BRISA" train --env CartPole-v1 --config ppo_cartpole --steps 64 --seed 1 --out "$TMP/part" --quiet
 grep -q "^mine" "$TMP/part/notes.txt" && [ -e "$TMP/part/policy.pt" ] || fail "a refused train touched --out"

@@ -72,8 +72,10 @@ double EpisodeWindow::success_rate() const { return mean(successes_); }
 
 namespace {
 
-// DIR/checkpoint.log: "wall_s W", "monitor_bytes M", "progress_bytes P", then the window.
+// DIR/checkpoint.log: "timesteps T", "wall_s W", "monitor_bytes M",
+// "progress_bytes P", then the window.
 struct LogState {
+  long timesteps = 0;
   double wall_s = 0.0;
   std::uintmax_t monitor_bytes = 0, progress_bytes = 0;
   EpisodeWindow window;
@@ -81,23 +83,30 @@ struct LogState {
 
 bool read_state(const std::string& path, LogState& st) {
   std::ifstream in(path);
-  std::string a, b, c;
-  if (!(in >> a >> st.wall_s >> b >> st.monitor_bytes >> c >> st.progress_bytes) || a != "wall_s" ||
-      b != "monitor_bytes" || c != "progress_bytes")
+  std::string t, a, b, c;
+  if (!(in >> t >> st.timesteps >> a >> st.wall_s >> b >> st.monitor_bytes >> c >> st.progress_bytes) ||
+      t != "timesteps" || a != "wall_s" || b != "monitor_bytes" || c != "progress_bytes")
     return false;
   return st.window.read(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
 }
 
 }  // namespace
 
-TrainLogger::TrainLogger(const std::string& dir, const std::string& env_id, bool append, bool quiet)
+TrainLogger::TrainLogger(const std::string& dir, const std::string& env_id, bool append, bool quiet,
+                         long checkpoint_timesteps)
     : tty_(isatty(fileno(stderr)) != 0), quiet_(quiet) {
   const std::string monitor = dir + "/monitor.csv", progress = dir + "/progress.csv";
   monitor_path_ = monitor, progress_path_ = progress;
   LogState st;
-  if (append && read_state(dir + "/checkpoint.log", st) && std::filesystem::exists(monitor) &&
-      std::filesystem::exists(progress) && std::filesystem::file_size(monitor) >= st.monitor_bytes &&
-      std::filesystem::file_size(progress) >= st.progress_bytes) {
+  const bool have_state = append && read_state(dir + "/checkpoint.log", st);
+  if (have_state && st.timesteps != checkpoint_timesteps) {
+    // the run stopped between writing checkpoint.pt and checkpoint.log
+    std::fprintf(stderr, "brisa: warning: %s/checkpoint.log is of step %ld, checkpoint.pt of step %ld: the logs "
+                 "are appended to as they are (rows after the checkpoint may repeat; the last-100 window restarts)\n",
+                 dir.c_str(), st.timesteps, checkpoint_timesteps);
+  } else if (have_state && std::filesystem::exists(monitor) && std::filesystem::exists(progress) &&
+             std::filesystem::file_size(monitor) >= st.monitor_bytes &&
+             std::filesystem::file_size(progress) >= st.progress_bytes) {
     std::filesystem::resize_file(monitor, st.monitor_bytes);  // rows after the checkpoint come again
     std::filesystem::resize_file(progress, st.progress_bytes);
     window_ = st.window;
@@ -155,14 +164,14 @@ void TrainLogger::progress(long timesteps, long total, double wall_s, double fps
   }
 }
 
-void TrainLogger::save_state(const std::string& path, double wall_s) {
+void TrainLogger::save_state(const std::string& path, long timesteps, double wall_s) {
   std::fflush(monitor_);
   std::fflush(progress_);
   const auto m = std::filesystem::file_size(monitor_path_), p = std::filesystem::file_size(progress_path_);
   const std::string tmp = path + ".tmp";
   {
     std::ofstream f(tmp);
-    f << "wall_s " << std::setprecision(17) << wall_s << "\nmonitor_bytes " << m << "\nprogress_bytes " << p << "\n"
+    f << "timesteps " << timesteps << "\nwall_s " << std::setprecision(17) << wall_s << "\nmonitor_bytes " << m << "\nprogress_bytes " << p << "\n"
       << window_.text();
     if (!f) throw std::runtime_error("cannot write " + tmp);
   }

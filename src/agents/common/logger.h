@@ -37,9 +37,13 @@ class EpisodeWindow {
 class TrainLogger {
  public:
   /// Opens (append = resume) DIR/monitor.csv and DIR/progress.csv. Resuming
-  /// with DIR/checkpoint.log, it cuts both files back to the checkpoint (the
-  /// rows after it are written again, the same) and restores the window.
-  TrainLogger(const std::string& dir, const std::string& env_id, bool append, bool quiet);
+  /// with DIR/checkpoint.log of the checkpoint's step (checkpoint_timesteps),
+  /// it cuts both files back to the checkpoint (the rows after it are
+  /// written again, the same) and restores the window; a log of another
+  /// step (the run stopped between the two writes) is warned about and the
+  /// files are appended to as they are.
+  TrainLogger(const std::string& dir, const std::string& env_id, bool append, bool quiet,
+              long checkpoint_timesteps = 0);
   ~TrainLogger();
   TrainLogger(const TrainLogger&) = delete;
   TrainLogger& operator=(const TrainLogger&) = delete;
@@ -55,7 +59,7 @@ class TrainLogger {
   /// Writes what a checkpoint needs to resume the logs exactly (the episode
   /// window, the run's wall time, the lengths of both CSVs) to `path`
   /// (DIR/checkpoint.log, next to checkpoint.pt).
-  void save_state(const std::string& path, double wall_s);
+  void save_state(const std::string& path, long timesteps, double wall_s);
   /// Wall time of the run before this invocation (a resumed run's
   /// checkpoint.log; 0 otherwise): monitor.csv's t and progress.csv's time_s go on from it.
   double wall_offset_s() const { return wall_offset_s_; }

@@ -140,18 +140,18 @@ int run_train(TrainArgs a, const CLI::App& cmd) {
   o.out_dir = out;
   o.resume = !a.resume.empty();
   o.quiet = a.quiet;
-  if (!o.resume) remove_files(out, kTrainOutputFiles);  // no stale checkpoint or policy survives
-  std::filesystem::create_directories(out);
-  if (!o.resume) {
+  o.before_writing = [&] {  // nothing is touched until the envs and the algorithm stand
+    if (o.resume) return;
+    remove_files(out, kTrainOutputFiles);  // no stale checkpoint or policy survives
+    std::filesystem::create_directories(out);
     Json run = {{"env", a.env}, {"algo", a.algo}, {"config", a.config}, {"steps", a.steps}, {"seed", a.seed},
                 {"num_envs", a.num_envs}, {"overrides", a.overrides}, {"command", a.command}};
     write_text_file(out + "/run.json", run.dump(2) + "\n");
-  } else {
-    record_resume(out + "/run.json", a);
-  }
+  };
   std::fprintf(stderr, "train: %s on %s, %ld steps, seed %llu -> %s\n", a.algo.c_str(), a.env.c_str(), a.steps,
                static_cast<unsigned long long>(a.seed), out.c_str());
   const agents::TrainResult r = agents::train(o, config);
+  if (o.resume) record_resume(out + "/run.json", a);  // once it has run
 
   const MachineInfo m = machine_info();
   Json j = {{"command", a.command}, {"env", a.env}, {"algo", a.algo}, {"config", a.config}, {"seed", a.seed},
