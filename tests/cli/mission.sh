@@ -27,6 +27,13 @@ for name in ("pid", "ppo"):
     assert abs(sum(c["time_by_point_of_sail_s"].values()) - c["total_time_s"]) < 0.05
 PY
 
+# --seed takes the whole 64-bit range (it was capped at 2^63 - 1 without a word), not -1
+expect_rc 0 "$BRISA" mission "$TMP/two.yaml" --controllers pid --out "$TMP/s64" --seed 18446744073709551615 --leg-budget-s 5 --no-plots
+"$PY" -c 'import json, sys; s = json.load(open(sys.argv[1]))["seed"]; assert s == 18446744073709551615, s' \
+  "$TMP/s64/mission.json" || fail "mission --seed 2^64 - 1 not kept"
+expect_rc 2 "$BRISA" mission "$TMP/two.yaml" --controllers pid --out "$TMP/sneg" --seed -1
+expect_rc 2 "$BRISA" mission "$TMP/two.yaml" --controllers pid --out "$TMP/sbig" --seed 18446744073709551616
+
 # mission.json names the scenario relative to the working directory when it
 # lies under it (a record that moves with the checkout), else as given.
 HERE="$PWD"

@@ -39,6 +39,16 @@ CLI::Validator number_in(double lo, double hi, bool lo_open) {
       "");
 }
 
+CLI::Validator seed_in_range() {
+  return CLI::Validator(
+      [](std::string& text) {
+        std::uint64_t x = 0;
+        return parse_uint64(text, x) == NumberText::ok ? std::string()
+                                                       : std::string("must be an integer in 0 .. 18446744073709551615");
+      },
+      "");
+}
+
 std::string record_path(const std::string& file) {
   std::error_code ec;
   const std::filesystem::path path = std::filesystem::weakly_canonical(file, ec);

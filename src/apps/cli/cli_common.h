@@ -36,6 +36,10 @@ std::string record_path(const std::string& file);
 /// NaN fails (CLI::Range lets it through).
 CLI::Validator number_in(double lo, double hi, bool lo_open = false);
 
+/// A seed option's check: an integer in 0 .. 2^64 - 1, parsed by the file
+/// layer's rule (parse_uint64; CLI11 would wrap "-1" around).
+CLI::Validator seed_in_range();
+
 /// A subcommand's action, run after a successful parse; returns the exit code.
 using Action = std::function<int()>;
 

@@ -165,12 +165,7 @@ Action add_eval_command(CLI::App& app) {
       ->check(CLI::Range(1, 100000000))
       ->type_name("N");
   sub->add_option("--seed", o->seed_text, "Episode j is reset with seed S + j (default 1000000)")
-      ->check(CLI::Validator(
-          [](std::string& v) {
-            std::uint64_t x = 0;
-            return parse_uint64(v, x) == NumberText::ok ? "" : "must be an integer in 0 .. 18446744073709551615";
-          },
-          ""))
+      ->check(seed_in_range())
       ->type_name("S");
   sub->add_flag("--json", o->json, "Print one JSON object instead of the table");
   sub->add_option("--threads", o->threads, "Threads (default: one per core); results do not depend on it")

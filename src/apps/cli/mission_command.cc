@@ -21,6 +21,7 @@
 #include "apps/cli/output_dir.h"
 #include "rl/registry.h"
 #include "sim/io/boat_yaml.h"
+#include "sim/io/number_text.h"
 #include "sim/io/scenario.h"
 #include "sim/scenario_runner.h"
 
@@ -34,7 +35,7 @@ constexpr const char* kDefaultTask = "Eboat63-v0";  // sail + rudder + propeller
 
 struct MissionArgs {
   std::string scenario, controllers = "pid,ppo,sac", out = "out/mission";
-  std::int64_t seed = -1;
+  std::string seed_text;  ///< empty: the scenario's seed
   double leg_budget_s = 0.0;  ///< 0: the scenario's waypoints.leg_budget_s, else 600
   bool no_plots = false;
 };
@@ -111,7 +112,11 @@ std::string series_csv(const agents::MissionResult& r) {
 int run_mission_command(const MissionArgs& a) {
   const std::string file = a.scenario.empty() ? data_path("scenarios/seven_waypoints.yaml") : a.scenario;
   Scenario sc = load_scenario(file);
-  if (a.seed >= 0) sc = with_seed(sc, static_cast<std::uint64_t>(a.seed));
+  if (!a.seed_text.empty()) {
+    std::uint64_t seed = 0;
+    parse_uint64(a.seed_text, seed);  // validated by the option's check
+    sc = with_seed(sc, seed);
+  }
   const BoatModel model = load_boat(sc.boat_file);
   std::vector<Controller> controllers;
   std::stringstream list(a.controllers);
@@ -167,7 +172,7 @@ Action add_mission_command(CLI::App& app) {
   cmd->add_option("scenario", a->scenario, "Scenario file (default data/scenarios/seven_waypoints.yaml)");
   cmd->add_option("--controllers", a->controllers, "Comma list: pid, ppo, sac, policy:PATH[@TASK] (default pid,ppo,sac)");
   cmd->add_option("--out", a->out, "Output directory (default out/mission)");
-  cmd->add_option("--seed", a->seed, "Scenario seed override")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", a->seed_text, "Scenario seed override (0 .. 2^64-1)")->check(seed_in_range())->type_name("N");
   cmd->add_option("--leg-budget-s", a->leg_budget_s, "Time allowed per waypoint [s] (default: the scenario's waypoints.leg_budget_s, else 600)")->check(number_in(0.0, kMaxDuration_s, true));
   cmd->add_flag("--no-plots", a->no_plots, "Skip the figures and report (mission.json and CSVs only)");
   return [a] { return run_mission_command(*a); };

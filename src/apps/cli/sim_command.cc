@@ -123,16 +123,8 @@ Action add_sim_command(CLI::App& app) {
   o->duration = sub->add_option("--duration", o->duration_s, "Override duration_s [s]")
                     ->check(number_in(0.0, kMaxDuration_s, true))
                     ->type_name("S");
-  // Parsed by the file layer's rule (CLI11 would wrap "-1" around).
   o->seed_option = sub->add_option("--seed", o->seed_text, "Override the seed (0 .. 2^64-1)")
-                       ->check(CLI::Validator(
-                           [](std::string& v) {
-                             std::uint64_t x = 0;
-                             return parse_uint64(v, x) == NumberText::ok
-                                        ? ""
-                                        : "must be an integer in 0 .. 18446744073709551615";
-                           },
-                           ""))
+                       ->check(seed_in_range())
                        ->type_name("N");
   return [o] { return run_sim(*o); };
 }
