@@ -92,8 +92,10 @@ void check_element_inertia(const MassElement& e, std::size_t index, const std::s
   else if (!(l[2] <= l[0] + l[1] + tol))
     rule = "principal moments " + short_number(l[0]) + ", " + short_number(l[1]) + ", " + short_number(l[2]) +
            " break the triangle inequality (no body has one moment above the sum of the other two)";
-  if (!rule.empty())
-    out.push_back({file, 0, "mass_elements[" + std::to_string(index) + "].inertia_kgm2", "", rule});
+  if (rule.empty()) return;
+  std::string value = "[";
+  for (std::size_t k = 0; k < e.inertia_kgm2.size(); ++k) value += (k ? ", " : "") + short_number(e.inertia_kgm2[k]);
+  out.push_back({file, 0, "mass_elements[" + std::to_string(index) + "].inertia_kgm2", value + "]", rule});
 }
 
 Foil make_foil(const FoilParams& p) {
@@ -108,8 +110,8 @@ BoatModel compile_boat_model(const BoatParams& p, const std::string& file) {
   check_table(p.sail.foil.table, "sail.foil.table", file, errs);
   check_table(p.rudder.foil.table, "rudder.foil.table", file, errs);
   check_table(p.keel.foil.table, "keel.foil.table", file, errs);
-  const auto n_thrust = static_cast<std::size_t>(2 * p.propeller.max_level + 1);
-  if (p.propeller.thrust_n.size() != n_thrust)
+  const auto n_thrust = static_cast<std::size_t>(2 * std::max(p.propeller.max_level, 0) + 1);
+  if (p.propeller.max_level >= 0 && p.propeller.thrust_n.size() != n_thrust)
     errs.push_back({file, 0, "propeller.thrust_n", std::to_string(p.propeller.thrust_n.size()) + " values",
                     "needs 2 max_level + 1 = " + std::to_string(n_thrust) + " values"});
   for (std::size_t i = 0; i < p.mass_elements.size(); ++i) check_element_inertia(p.mass_elements[i], i, file, errs);

@@ -223,6 +223,7 @@ TEST(BoatYaml, UnphysicalMassPropertiesAreRejected) {
     ASSERT_TRUE(d) << c.to << "\n" << test::all_messages(ds);
     EXPECT_EQ(d->rule.rfind(c.rule_start, 0), 0u) << d->rule;
     EXPECT_EQ(d->line, line_of(text, c.line_of)) << c.to;
+    EXPECT_EQ("inertia_kgm2: " + d->value, c.to);  // the six numbers, as written
   }
   // two point masses on the z axis with no added mass in yaw: no mass about z
   std::string text = replaced(kTinyBoatYaml, "inertia_kgm2: [2, 8, 9, 0, 0, 0]", "inertia_kgm2: [0, 0, 0, 0, 0, 0]");
