@@ -232,3 +232,30 @@ def test_a_bad_seed_raises_before_anything_is_seeded():
         with pytest.raises(ValueError, match="seed"):
             env.reset(seed=seed)
     assert env.np_random.bit_generator.state == state
+
+
+def test_reset_option_obstacles_may_move():
+    # a vessel crossing ahead at 2 m/s and a buoy towed along a path, as in a scenario file
+    env = brisa.Env("Eboat93-v0")
+    crossing = {"type": "box", "north_m": 15.0, "east_m": -30.0, "length_m": 6.0, "width_m": 2.0,
+                "heading_deg": 90.0, "motion": {"velocity_ne_mps": [0.0, 2.0]}}
+    env.reset(seed=0, options={"heading_rad": 0.0, "obstacles": [crossing]})
+    assert env.scan()["obstacle"][60] == -1  # not yet in front of the bow
+    seen = False
+    for _ in range(10):  # 2 s per env step: it is across the bow at about t = 15 s
+        env.step(np.zeros(env.action_space.shape, np.float32))
+        seen = seen or env.scan()["obstacle"][60] == 0
+    assert seen, "the crossing vessel never passed in front of the bow"
+    towed = {"type": "buoy", "north_m": 0.0, "east_m": 0.0, "radius_m": 1.0,
+             "motion": {"path_ne_m": [[50, 50], [50, 60]], "speed_mps": 1.0, "loop": True}}
+    env.reset(seed=0, options={"obstacles": [towed]})
+    for motion, message in (({"velocity_ne_mps": [1.0]}, "velocity_ne_mps"),
+                            ({"path_ne_m": [[0, 0], [1, 0]]}, "speed_mps"),
+                            ({"path_ne_m": [[0, 0], [1, 0]], "speed_mps": 0.0}, "speed"),
+                            ({"velocity_ne_mps": [1, 0], "path_ne_m": [[0, 0], [1, 0]]}, "give velocity_ne_mps"),
+                            ({"velocity_ne_mps": [1, 0], "spin": 1}, "unknown key 'spin'")):
+        with pytest.raises(ValueError, match=message):
+            env.reset(seed=0, options={"obstacles": [dict(towed, motion=motion)]})
+    island = {"type": "island", "polygon": [[60, -20], [70, -20], [65, -10]], "motion": {"velocity_ne_mps": [1, 0]}}
+    with pytest.raises(ValueError, match="does not move"):
+        env.reset(seed=0, options={"obstacles": [island]})

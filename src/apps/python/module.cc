@@ -40,6 +40,55 @@ double number_at(const py::handle& x, const std::string& where, const std::strin
   }
 }
 
+// [[n, e], ...] of at least `min_points` pairs.
+std::vector<brisa::Vec2> points_from(const py::handle& x, const std::string& where, const std::string& key,
+                                     std::size_t min_points) {
+  if (!py::isinstance<py::sequence>(x) || py::isinstance<py::str>(x))
+    throw py::value_error(where + ": '" + key + "' must be a list of [north_m, east_m] pairs");
+  std::vector<brisa::Vec2> out;
+  for (const py::handle v : x) {
+    if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v) || py::len(v) != 2)
+      throw py::value_error(where + ": '" + key + "' holds [north_m, east_m] pairs");
+    const py::sequence ne = py::reinterpret_borrow<py::sequence>(v);
+    out.emplace_back(number_at(ne[0], where, key), number_at(ne[1], where, key));
+  }
+  if (out.size() < min_points)
+    throw py::value_error(where + ": '" + key + "' needs at least " + std::to_string(min_points) + " points");
+  return out;
+}
+
+// An obstacle's "motion": {"velocity_ne_mps": [n, e]} or {"path_ne_m": [[n, e], ...],
+// "speed_mps": s, "loop": False}, as in the scenario file.
+brisa::Motion motion_from(const py::handle& x, const std::string& where) {
+  if (!py::isinstance<py::dict>(x)) throw py::value_error(where + ": 'motion' must be a dict");
+  const py::dict m = py::reinterpret_borrow<py::dict>(x);
+  const bool velocity = m.contains("velocity_ne_mps"), path = m.contains("path_ne_m");
+  if (velocity == path)
+    throw py::value_error(where + ": motion: give velocity_ne_mps: [north, east] or path_ne_m: [[n, e], ...] "
+                                  "(with speed_mps)");
+  const std::vector<std::string> known = velocity ? std::vector<std::string>{"velocity_ne_mps"}
+                                                  : std::vector<std::string>{"path_ne_m", "speed_mps", "loop"};
+  for (const auto& kv : m) {
+    const auto key = kv.first.cast<std::string>();
+    if (std::find(known.begin(), known.end(), key) == known.end())
+      throw py::value_error(where + ": motion: unknown key '" + key + "'");
+  }
+  if (velocity) {
+    const py::handle v = m["velocity_ne_mps"];
+    if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v) || py::len(v) != 2)
+      throw py::value_error(where + ": motion: 'velocity_ne_mps' must be [north, east] [m/s]");
+    const py::sequence ne = py::reinterpret_borrow<py::sequence>(v);
+    return brisa::ConstantVelocity{
+        brisa::Vec2(number_at(ne[0], where, "velocity_ne_mps"), number_at(ne[1], where, "velocity_ne_mps"))};
+  }
+  if (!m.contains("speed_mps")) throw py::value_error(where + ": motion: missing key 'speed_mps'");
+  brisa::WaypointPath p;
+  p.points = points_from(m["path_ne_m"], where, "path_ne_m", 2);
+  p.speed_mps = number_at(m["speed_mps"], where, "speed_mps");
+  if (m.contains("loop")) p.loop = m["loop"].cast<bool>();
+  return p;
+}
+
 std::vector<brisa::Obstacle> obstacles_from(const py::handle& list) {
   if (!py::isinstance<py::list>(list) && !py::isinstance<py::tuple>(list))
     throw py::value_error("reset options: obstacles must be a list of dicts");
@@ -71,19 +120,16 @@ std::vector<brisa::Obstacle> obstacles_from(const py::handle& list) {
       known.insert(known.end(), {"north_m", "east_m", "length_m", "width_m", "heading_deg"});
     } else if (type == "island") {
       if (!d.contains("polygon")) throw py::value_error(where + ": missing key 'polygon' ([[north_m, east_m], ...])");
-      brisa::Polygon poly;
-      for (const py::handle v : d["polygon"]) {
-        if (!py::isinstance<py::sequence>(v) || py::len(v) != 2)
-          throw py::value_error(where + ": polygon vertices are [north_m, east_m] pairs");
-        const py::sequence ne = py::reinterpret_borrow<py::sequence>(v);
-        poly.vertices.emplace_back(number_at(ne[0], where, "polygon"), number_at(ne[1], where, "polygon"));
-      }
-      o.shape = poly;
+      if (d.contains("motion"))
+        throw py::value_error(where + ": an island does not move (its polygon is in world coordinates)");
+      o.shape = brisa::Polygon{points_from(d["polygon"], where, "polygon", 0)};  // obstacle_problem counts them
       known.push_back("polygon");
     } else {
       throw py::value_error(where + ": type '" + type + "' is not one of buoy, box, island");
     }
     if (d.contains("name")) o.name = d["name"].cast<std::string>();
+    if (type != "island") known.push_back("motion");
+    if (d.contains("motion")) o.motion = motion_from(d["motion"], where);
     for (const auto& kv : d) {
       const auto key = kv.first.cast<std::string>();
       if (std::find(known.begin(), known.end(), key) == known.end())
