@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/units.h"
+
 namespace brisa {
 namespace {
 
@@ -82,10 +84,37 @@ struct MotionProblem {
   }
 };
 
-// Position and heading on a path at arc length s along it.
-Pose2 along_path(const WaypointPath& w, const std::vector<double>& cum, double s) {
+// The legs of a path: heading of leg k, its length, and the turn at a corner.
+struct PathLegs {
+  const WaypointPath& w;
+  const std::vector<double>& cum;
+  int legs() const { return static_cast<int>(cum.size()) - 1; }
+  double heading(int k) const {
+    const Vec2 d = w.points[static_cast<std::size_t>((k + 1) % static_cast<int>(w.points.size()))] -
+                   w.points[static_cast<std::size_t>(k)];
+    return std::atan2(d.y(), d.x());
+  }
+  double length(int k) const { return cum[k + 1] - cum[k]; }
+  // the corner between leg k and the next (none at a non-looping path's end)
+  bool has_corner_after(int k) const { return w.loop || k + 1 < legs(); }
+  int next(int k) const { return (k + 1) % legs(); }
+  double turn_after(int k) const { return wrap_angle(heading(next(k)) - heading(k)); }
+  // half the arc over which the heading turns there: the shape's reach, at
+  // most half of either leg
+  double blend_after(int k, double reach) const {
+    return std::min({reach, 0.5 * length(k), 0.5 * length(next(k))});
+  }
+  static double wrap_angle(double a) { return std::remainder(a, kTwoPi); }
+};
+
+// Position and heading on a path at arc length s along it. The position
+// follows the legs; the heading turns linearly in arc length through each
+// corner, over the shape's reach either side of it (at most half a leg), so
+// the shape's ends never jump.
+Pose2 along_path(const WaypointPath& w, const std::vector<double>& cum, double s, double reach) {
+  const PathLegs path{w, cum};
   const int n = static_cast<int>(w.points.size());
-  const int legs = static_cast<int>(cum.size()) - 1;
+  const int legs = path.legs();
   const double total = cum.back();
   if (w.loop) {
     s = std::fmod(s, total);
@@ -100,7 +129,18 @@ Pose2 along_path(const WaypointPath& w, const std::vector<double>& cum, double s
   const Vec2& b = w.points[(k + 1) % n];
   const double u = (s - cum[k]) / (cum[k + 1] - cum[k]);
   const Vec2 p = a + std::clamp(u, 0.0, 1.0) * (b - a);
-  return {p.x(), p.y(), std::atan2(b.y() - a.y(), b.x() - a.x())};
+  double heading = path.heading(k);
+  const double into = s - cum[k], left = cum[k + 1] - s;
+  const int prev = (k + legs - 1) % legs;
+  if (path.has_corner_after(k)) {  // the corner at its end
+    const double half = path.blend_after(k, reach);
+    if (left < half) heading += path.turn_after(k) * (half - left) / (2.0 * half);
+  }
+  if (k > 0 || w.loop) {  // the corner at the leg's start
+    const double half = path.blend_after(prev, reach);
+    if (into < half) heading -= path.turn_after(prev) * (half - into) / (2.0 * half);
+  }
+  return {p.x(), p.y(), PathLegs::wrap_angle(heading)};
 }
 
 }  // namespace
@@ -129,6 +169,20 @@ std::vector<double> path_lengths(const Motion& m) {
   return cum;
 }
 
+double point_speed_mps(const Obstacle& o, const std::vector<double>& path_cumulative_m) {
+  if (const auto* c = std::get_if<ConstantVelocity>(&o.motion)) return c->velocity_mps.norm();
+  const auto* w = std::get_if<WaypointPath>(&o.motion);
+  if (!w || path_cumulative_m.size() < 2) return 0.0;
+  // along the leg, plus the turn's rate (speed x turn / (2 half)) times the reach
+  const double reach = std::visit(ShapeReach{}, o.shape);
+  const PathLegs path{*w, path_cumulative_m};
+  double rate_per_m = 0.0;
+  for (int k = 0; k < path.legs(); ++k)
+    if (path.has_corner_after(k) && path.blend_after(k, reach) > 0.0)
+      rate_per_m = std::max(rate_per_m, std::abs(path.turn_after(k)) / (2.0 * path.blend_after(k, reach)));
+  return w->speed_mps * (1.0 + rate_per_m * reach);
+}
+
 Pose2 pose_at(const Obstacle& o, double t_s, const std::vector<double>& path_cumulative_m) {
   if (const auto* c = std::get_if<ConstantVelocity>(&o.motion)) {
     const Vec2 p = o.pose.position() + t_s * c->velocity_mps;
@@ -136,7 +190,7 @@ Pose2 pose_at(const Obstacle& o, double t_s, const std::vector<double>& path_cum
   }
   if (const auto* w = std::get_if<WaypointPath>(&o.motion)) {
     if (path_cumulative_m.size() < 2 || !(path_cumulative_m.back() > 0.0)) return o.pose;
-    return along_path(*w, path_cumulative_m, w->speed_mps * std::max(t_s, 0.0));
+    return along_path(*w, path_cumulative_m, w->speed_mps * std::max(t_s, 0.0), std::visit(ShapeReach{}, o.shape));
   }
   return o.pose;
 }

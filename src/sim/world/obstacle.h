@@ -74,8 +74,14 @@ std::string obstacle_problem(const Obstacle& o);
 
 /// Pose of the obstacle's local frame at time t [s] (pure, no allocation).
 /// For a WaypointPath, cumulative leg lengths make it O(log legs); pass
-/// them from path_lengths() (ObstacleSet does this once).
+/// them from path_lengths() (ObstacleSet does this once). On a path the
+/// heading turns through each corner over the shape's reach (its farthest
+/// point from the local origin; at most half a leg) either side of it.
 Pose2 pose_at(const Obstacle& o, double t_s, const std::vector<double>& path_cumulative_m);
+
+/// The fastest any point of the moving shape goes [m/s]: the velocity's
+/// norm, or on a path its speed plus the reach times the fastest turn.
+double point_speed_mps(const Obstacle& o, const std::vector<double>& path_cumulative_m);
 
 /// Cumulative lengths [m] of the path's legs (0, |p1 - p0|, ...), with the
 /// closing leg when it loops; empty for other motions.

@@ -60,9 +60,7 @@ ObstacleSet::ObstacleSet(std::vector<Obstacle> obstacles, double cell_m)
     b.moving = !std::holds_alternative<Fixed>(o.motion);
     path_cum_[i] = path_lengths(o.motion);
     frames_[i] = Frame2(o.pose);
-    if (const auto* c = std::get_if<ConstantVelocity>(&o.motion))
-      max_speed_ = std::max(max_speed_, c->velocity_mps.norm());
-    if (const auto* w = std::get_if<WaypointPath>(&o.motion)) max_speed_ = std::max(max_speed_, w->speed_mps);
+    max_speed_ = std::max(max_speed_, point_speed_mps(o, path_cum_[i]));
     if (b.moving) {
       moving_.push_back(static_cast<std::uint32_t>(i));
       continue;

@@ -41,7 +41,8 @@ class ObstacleSet {
   const Vec2* vertices(int i) const { return vertices_.data() + bodies_[i].first_vertex; }
   const UniformGrid& grid() const { return grid_; }
   int moving_count() const { return static_cast<int>(moving_.size()); }
-  /// Fastest moving obstacle [m/s] (0 when none).
+  /// The fastest any point of a moving obstacle goes [m/s] (0 when none;
+  /// point_speed_mps: a path's turns included).
   double max_speed_mps() const { return max_speed_; }
 
   /// Pose of obstacle i at time t [s].

@@ -100,6 +100,44 @@ TEST(ObstacleMotion, WaypointPathStopsAtTheEndOrLoops) {
   EXPECT_NEAR(p.east_m, 0.0, 1e-9);
 }
 
+// A vessel on a path turns through its corners: its heading changes over
+// its reach either side of the corner (no jump of its ends), and no point of
+// it moves faster than ObstacleSet::max_speed_mps says (check_motion's bound).
+TEST(ObstacleMotion, APathTurnsThroughItsCornersWithoutAJump) {
+  Obstacle vessel{Box{5.0, 1.0}, {}, WaypointPath{{{0, 0}, {50, 0}, {50, 50}, {0, 50}}, 3.0, true}, "ferry"};
+  const auto cum = path_lengths(vessel.motion);
+  const double reach = std::hypot(5.0, 1.0);
+  // at the corner (50, 0), reached at 50 m: halfway through the 90 deg turn
+  const Pose2 at_corner = pose_at(vessel, 50.0 / 3.0, cum);
+  EXPECT_NEAR(at_corner.north_m, 50.0, 1e-9);
+  EXPECT_NEAR(at_corner.east_m, 0.0, 1e-9);
+  EXPECT_NEAR(at_corner.heading_rad, kPi / 4, 1e-9);
+  // outside the turn, the leg's heading; the turn's ends at +-reach
+  EXPECT_NEAR(pose_at(vessel, (50.0 - reach - 0.01) / 3.0, cum).heading_rad, 0.0, 1e-12);
+  EXPECT_NEAR(pose_at(vessel, (50.0 + reach + 0.01) / 3.0, cum).heading_rad, kPi / 2, 1e-12);
+  // the loop's closing corner at (0, 0), at the start: from the closing leg's west (-90 deg)
+  // to the first leg's north, through -45
+  EXPECT_NEAR(wrap_pi(pose_at(vessel, 0.0, cum).heading_rad + kPi / 4), 0.0, 1e-9);
+
+  const ObstacleSet set({vessel});
+  const double v_max = set.max_speed_mps();
+  EXPECT_NEAR(v_max, 3.0 * (1.0 + (kPi / 2) / (2.0 * reach) * reach), 1e-12);  // 3 (1 + pi/4)
+  const Vec2 corners[4] = {{5, 1}, {5, -1}, {-5, 1}, {-5, -1}};
+  const double dt = 0.01;
+  double fastest = 0.0, largest_turn = 0.0;
+  for (double t = 0.0; t < 4 * 50.0 / 3.0; t += dt) {
+    const Pose2 a = pose_at(vessel, t, cum), b = pose_at(vessel, t + dt, cum);
+    largest_turn = std::max(largest_turn, std::abs(wrap_pi(b.heading_rad - a.heading_rad)));
+    for (const Vec2& c : corners) {
+      const Vec2 pa = Frame2(a).to_world(c), pb = Frame2(b).to_world(c);
+      fastest = std::max(fastest, (pb - pa).norm() / dt);
+    }
+  }
+  EXPECT_LE(fastest, v_max * (1.0 + 1e-9));
+  EXPECT_GT(fastest, 3.5);  // the ends do swing faster than the path speed ...
+  EXPECT_LT(largest_turn, 0.01);  // ... but the heading never jumps (it did by 90 deg)
+}
+
 TEST(HullFootprint, EboatOutlineHasTheSpecLengthAndBeam) {
   const HullFootprint h = HullFootprint::eboat();
   double x0 = 1e9, x1 = -1e9, y1 = 0.0;
