@@ -43,7 +43,7 @@ struct RunStats {
   int waypoints_reached = 0;
   bool diverged = false;
   bool collided = false;        ///< the hull touched an obstacle: the run stops there
-  double collided_at_s = 0.0;   ///< end time of the step that touched
+  double collided_at_s = 0.0;   ///< time of the check that found the contact (a sub-step of a coarse step)
   int collision_obstacle = -1;  ///< index in the scenario's obstacle list
   Vec2 collision_point_ne = Vec2::Zero();
   double diverged_at_s = 0.0;   ///< start time of the step that diverged

@@ -84,6 +84,13 @@ mv "$TMP/ckpt.pt" "$TMP/part/checkpoint.pt"
 sed -i 's/^timesteps .*/timesteps 7/' "$TMP/part/checkpoint.log"
 "$BRISA" train --resume "$TMP/part" --steps 128 --quiet 2> "$TMP/resume.err" || fail "resume with a stale checkpoint.log failed"
 grep -q "checkpoint.log is of step 7" "$TMP/resume.err" || fail "no warning about the stale checkpoint.log: $(cat "$TMP/resume.err")"
+# a checkpoint.log of the format before it recorded its step is still used
+expect_rc 0 "$BRISA" train --env CartPole-v1 --config ppo_cartpole --steps 128 --seed 1 --out "$TMP/old" --quiet
+sed -i '/^timesteps /d' "$TMP/old/checkpoint.log"
+printf 'junk row\n' >> "$TMP/old/monitor.csv"
+"$BRISA" train --resume "$TMP/old" --steps 192 --quiet 2> "$TMP/old.err" || fail "resume with an old checkpoint.log failed"
+grep -q "warning" "$TMP/old.err" && fail "an old-format checkpoint.log was warned about: $(cat "$TMP/old.err")"
+grep -q "junk" "$TMP/old/monitor.csv" && fail "an old-format checkpoint.log did not cut monitor.csv back"
 printf 'mine\n' > "$TMP/part/notes.txt"
 expect_rc 2 "$BRISA" train --env CartPole-v1 --config ppo_cartpole --steps 64 --seed 1 --out "$TMP/part" --quiet
 grep -q "^mine" "$TMP/part/notes.txt" && [ -e "$TMP/part/policy.pt" ] || fail "a refused train touched --out"

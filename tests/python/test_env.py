@@ -246,14 +246,21 @@ def test_reset_option_obstacles_may_move():
         env.step(np.zeros(env.action_space.shape, np.float32))
         seen = seen or env.scan()["obstacle"][60] == 0
     assert seen, "the crossing vessel never passed in front of the bow"
+    # a buoy towed across the bow 20 m ahead, from 30 m to port: seen ahead only once it has come
     towed = {"type": "buoy", "north_m": 0.0, "east_m": 0.0, "radius_m": 1.0,
-             "motion": {"path_ne_m": [[50, 50], [50, 60]], "speed_mps": 1.0, "loop": True}}
-    env.reset(seed=0, options={"obstacles": [towed]})
+             "motion": {"path_ne_m": [[20, -30], [20, 30]], "speed_mps": 2.0, "loop": True}}
+    env.reset(seed=0, options={"heading_rad": 0.0, "obstacles": [towed]})
+    assert env.scan()["obstacle"][60] == -1
+    assert any(env.step(np.zeros(env.action_space.shape, np.float32)) and env.scan()["obstacle"][60] == 0
+               for _ in range(10)), "the towed buoy never passed in front of the bow"
     for motion, message in (({"velocity_ne_mps": [1.0]}, "velocity_ne_mps"),
                             ({"path_ne_m": [[0, 0], [1, 0]]}, "speed_mps"),
                             ({"path_ne_m": [[0, 0], [1, 0]], "speed_mps": 0.0}, "speed"),
                             ({"velocity_ne_mps": [1, 0], "path_ne_m": [[0, 0], [1, 0]]}, "give velocity_ne_mps"),
-                            ({"velocity_ne_mps": [1, 0], "spin": 1}, "unknown key 'spin'")):
+                            ({"velocity_ne_mps": [1, 0], "spin": 1}, "unknown key 'spin'"),
+                            ({"path_ne_m": [[0, 0], [1, 0]], "speed_mps": 1.0, "loop": 2}, "True or False"),
+                            ({"path_ne_m": [[0, 0], [1, 0], [0, 0]], "speed_mps": 1.0, "loop": True},
+                             "repeats its first")):
         with pytest.raises(ValueError, match=message):
             env.reset(seed=0, options={"obstacles": [dict(towed, motion=motion)]})
     island = {"type": "island", "polygon": [[60, -20], [70, -20], [65, -10]], "motion": {"velocity_ne_mps": [1, 0]}}

@@ -73,9 +73,10 @@ double EpisodeWindow::success_rate() const { return mean(successes_); }
 namespace {
 
 // DIR/checkpoint.log: "timesteps T", "wall_s W", "monitor_bytes M",
-// "progress_bytes P", then the window.
+// "progress_bytes P", then the window (a log written before the step was
+// recorded starts at "wall_s": its step is taken as the checkpoint's).
 struct LogState {
-  long timesteps = 0;
+  long timesteps = -1;  ///< -1: not recorded
   double wall_s = 0.0;
   std::uintmax_t monitor_bytes = 0, progress_bytes = 0;
   EpisodeWindow window;
@@ -84,8 +85,14 @@ struct LogState {
 bool read_state(const std::string& path, LogState& st) {
   std::ifstream in(path);
   std::string t, a, b, c;
-  if (!(in >> t >> st.timesteps >> a >> st.wall_s >> b >> st.monitor_bytes >> c >> st.progress_bytes) ||
-      t != "timesteps" || a != "wall_s" || b != "monitor_bytes" || c != "progress_bytes")
+  if (!(in >> t)) return false;
+  if (t == "timesteps") {
+    if (!(in >> st.timesteps >> a)) return false;
+  } else {
+    a = t;
+  }
+  if (!(in >> st.wall_s >> b >> st.monitor_bytes >> c >> st.progress_bytes) || a != "wall_s" ||
+      b != "monitor_bytes" || c != "progress_bytes")
     return false;
   return st.window.read(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
 }
@@ -98,12 +105,17 @@ TrainLogger::TrainLogger(const std::string& dir, const std::string& env_id, bool
   const std::string monitor = dir + "/monitor.csv", progress = dir + "/progress.csv";
   monitor_path_ = monitor, progress_path_ = progress;
   LogState st;
-  const bool have_state = append && read_state(dir + "/checkpoint.log", st);
-  if (have_state && st.timesteps != checkpoint_timesteps) {
+  const std::string log_path = dir + "/checkpoint.log";
+  const bool have_state = append && read_state(log_path, st);
+  if (append && !have_state && std::filesystem::exists(log_path))
+    std::fprintf(stderr, "brisa: warning: %s cannot be read: the logs are appended to as they are (rows after the "
+                 "checkpoint may repeat; the last-100 window and the clock restart)\n", log_path.c_str());
+  if (have_state && st.timesteps >= 0 && st.timesteps != checkpoint_timesteps) {
     // the run stopped between writing checkpoint.pt and checkpoint.log
-    std::fprintf(stderr, "brisa: warning: %s/checkpoint.log is of step %ld, checkpoint.pt of step %ld: the logs "
-                 "are appended to as they are (rows after the checkpoint may repeat; the last-100 window restarts)\n",
-                 dir.c_str(), st.timesteps, checkpoint_timesteps);
+    std::fprintf(stderr, "brisa: warning: %s is of step %ld, checkpoint.pt of step %ld: the logs are appended "
+                 "to as they are (rows after the checkpoint may repeat; the last-100 window restarts)\n",
+                 log_path.c_str(), st.timesteps, checkpoint_timesteps);
+    wall_offset_s_ = st.wall_s;  // the clock goes on from the older checkpoint
   } else if (have_state && std::filesystem::exists(monitor) && std::filesystem::exists(progress) &&
              std::filesystem::file_size(monitor) >= st.monitor_bytes &&
              std::filesystem::file_size(progress) >= st.progress_bytes) {

@@ -85,7 +85,10 @@ brisa::Motion motion_from(const py::handle& x, const std::string& where) {
   brisa::WaypointPath p;
   p.points = points_from(m["path_ne_m"], where, "path_ne_m", 2);
   p.speed_mps = number_at(m["speed_mps"], where, "speed_mps");
-  if (m.contains("loop")) p.loop = m["loop"].cast<bool>();
+  if (m.contains("loop")) {
+    if (!py::isinstance<py::bool_>(m["loop"])) throw py::value_error(where + ": motion: 'loop' must be True or False");
+    p.loop = m["loop"].cast<bool>();
+  }
   return p;
 }
 

@@ -78,17 +78,18 @@ std::string short_number(double x) {
   return buf;
 }
 
-// A physical inertia tensor: principal moments >= 0, none larger than the
-// sum of the other two (triangle inequality), to 1 % of the largest: the
-// input's rounding (the E-Boat's rudder is a flat plate, Iyy = Ixx + Izz,
-// whose three-digit moments break the equality by 0.05 %).
+// A physical inertia tensor: principal moments >= 0 (to 1e-6 of the
+// largest), none larger than the sum of the other two (triangle
+// inequality), to 1 % of the largest: the input's rounding (the E-Boat's
+// rudder is a flat plate, Iyy = Ixx + Izz, whose three-digit moments break
+// the equality by 0.05 %).
 void check_element_inertia(const MassElement& e, std::size_t index, const std::string& file,
                            std::vector<Diagnostic>& out) {
   const Eigen::SelfAdjointEigenSolver<Mat3> eig(element_inertia(e.inertia_kgm2), Eigen::EigenvaluesOnly);
   const Vec3 l = eig.eigenvalues();  // ascending
   const double tol = 1e-2 * std::abs(l[2]);
   std::string rule;
-  if (!(l[0] >= -tol)) rule = "a principal moment is negative (" + short_number(l[0]) + " kg m^2)";
+  if (!(l[0] >= -1e-6 * std::abs(l[2]))) rule = "a principal moment is negative (" + short_number(l[0]) + " kg m^2)";
   else if (!(l[2] <= l[0] + l[1] + tol))
     rule = "principal moments " + short_number(l[0]) + ", " + short_number(l[1]) + ", " + short_number(l[2]) +
            " break the triangle inequality (no body has one moment above the sum of the other two)";
@@ -110,7 +111,7 @@ BoatModel compile_boat_model(const BoatParams& p, const std::string& file) {
   check_table(p.sail.foil.table, "sail.foil.table", file, errs);
   check_table(p.rudder.foil.table, "rudder.foil.table", file, errs);
   check_table(p.keel.foil.table, "keel.foil.table", file, errs);
-  const auto n_thrust = static_cast<std::size_t>(2 * std::max(p.propeller.max_level, 0) + 1);
+  const auto n_thrust = 2 * static_cast<std::size_t>(std::max(p.propeller.max_level, 0)) + 1;
   if (p.propeller.max_level >= 0 && p.propeller.thrust_n.size() != n_thrust)
     errs.push_back({file, 0, "propeller.thrust_n", std::to_string(p.propeller.thrust_n.size()) + " values",
                     "needs 2 max_level + 1 = " + std::to_string(n_thrust) + " values"});
@@ -157,7 +158,9 @@ BoatModel compile_boat_model(const BoatParams& p, const std::string& file) {
   m.m_rb.bottomRightCorner<3, 3>() = inertia_o;
   m.m_a.setZero();
   for (int i = 0; i < 6; ++i) m.m_a(i, i) = p.hull.added_mass[static_cast<std::size_t>(i)];
-  if (Eigen::LLT<Mat6>(m.m_rb + m.m_a).info() != Eigen::Success)
+  // positive definite, not by rounding: the smallest eigenvalue above 1e-9 of the largest
+  const Eigen::SelfAdjointEigenSolver<Mat6> mass_eig(m.m_rb + m.m_a, Eigen::EigenvaluesOnly);
+  if (mass_eig.info() != Eigen::Success || !(mass_eig.eigenvalues()[0] > 1e-9 * mass_eig.eigenvalues()[5]))
     throw InputError({{file, 0, "mass_elements", "",
                        "M_RB + M_A is not positive definite (the elements' inertia and hull.added_mass leave a "
                        "direction without mass)"}});

@@ -70,7 +70,8 @@ GuanabaraGusts guanabara_gusts(GuanabaraStation) {
 }
 
 int sector_of(double from_rad) {
-  const double deg = compass_deg(from_rad);  // [0, 360)
+  const double deg = compass_deg(from_rad);  // [0, 360), NaN for a non-finite angle
+  if (std::isnan(deg)) return 0;
   return static_cast<int>(std::floor((deg + 22.5) / 45.0)) % 8;  // N = [-22.5, 22.5)
 }
 

@@ -30,6 +30,8 @@ GuanabaraGusts guanabara_gusts(GuanabaraStation station);
 
 /// Eight 45-degree sectors centred on N, NE, E, SE, S, SW, W, NW.
 inline constexpr std::array<const char*, 8> kSectorNames{"N", "NE", "E", "SE", "S", "SW", "W", "NW"};
+/// The sector a wind from `from_rad` comes from (0 = N ... 7 = NW); 0 for a
+/// non-finite angle.
 int sector_of(double from_rad);
 
 /// Station name for messages and files: "sbrj" / "sbgl".

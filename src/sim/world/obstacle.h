@@ -11,6 +11,7 @@
 
 #include "core/types.h"
 #include "sim/world/geometry.h"
+#include "sim/world/path_table.h"
 
 namespace brisa {
 
@@ -45,11 +46,12 @@ struct ConstantVelocity {
 };
 
 /// Follows waypoints at a constant speed from points[0] at t = 0, heading
-/// along the current leg; loop: back to points[0] and again; else it stops
-/// at the last point (keeping the last leg's heading). The pose's own
-/// position and heading are not used.
+/// along the legs and turning through each corner over the shape's reach
+/// either side of it (path_table.h); loop: back to points[0] and again (the
+/// last point is not points[0] repeated); else it stops at the last point.
+/// The pose's own position and heading are not used.
 struct WaypointPath {
-  std::vector<Vec2> points;  ///< (north, east) [m], >= 2, no two consecutive equal
+  std::vector<Vec2> points;  ///< (north, east) [m], >= 2, no two consecutive equal (nor last and first of a loop)
   double speed_mps = 1.0;    ///< > 0
   bool loop = false;
 };
@@ -72,19 +74,17 @@ inline constexpr double kMaxWorldCoordinate_m = 1e9;
 /// path reaching beyond kMaxWorldCoordinate_m is a problem.
 std::string obstacle_problem(const Obstacle& o);
 
-/// Pose of the obstacle's local frame at time t [s] (pure, no allocation).
-/// For a WaypointPath, cumulative leg lengths make it O(log legs); pass
-/// them from path_lengths() (ObstacleSet does this once). On a path the
-/// heading turns through each corner over the shape's reach (its farthest
-/// point from the local origin; at most half a leg) either side of it.
-Pose2 pose_at(const Obstacle& o, double t_s, const std::vector<double>& path_cumulative_m);
+/// A path-following obstacle's tables (sim/world/path_table.h; empty for
+/// other motions): build once (ObstacleSet does), then pass to pose_at.
+PathTable path_table(const Obstacle& o);
+
+/// Pose of the obstacle's local frame at time t [s] (pure, no allocation;
+/// O(log legs) on a path, whose heading turns through each corner over the
+/// shape's reach either side of it).
+Pose2 pose_at(const Obstacle& o, double t_s, const PathTable& path);
 
 /// The fastest any point of the moving shape goes [m/s]: the velocity's
 /// norm, or on a path its speed plus the reach times the fastest turn.
-double point_speed_mps(const Obstacle& o, const std::vector<double>& path_cumulative_m);
-
-/// Cumulative lengths [m] of the path's legs (0, |p1 - p0|, ...), with the
-/// closing leg when it loops; empty for other motions.
-std::vector<double> path_lengths(const Motion& m);
+double point_speed_mps(const Obstacle& o, const PathTable& path);
 
 }  // namespace brisa

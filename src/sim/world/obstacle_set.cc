@@ -47,7 +47,7 @@ ObstacleSet::ObstacleSet(std::vector<Obstacle> obstacles, double cell_m)
   const std::size_t n = obstacles_.size();
   bodies_.resize(n);
   frames_.resize(n);
-  path_cum_.resize(n);
+  paths_.resize(n);
   std::vector<Aabb2> static_boxes;
   for (std::size_t i = 0; i < n; ++i) {
     const Obstacle& o = obstacles_[i];
@@ -58,9 +58,9 @@ ObstacleSet::ObstacleSet(std::vector<Obstacle> obstacles, double cell_m)
     ObstacleBody& b = bodies_[i];
     prepare(o.shape, b, vertices_);
     b.moving = !std::holds_alternative<Fixed>(o.motion);
-    path_cum_[i] = path_lengths(o.motion);
+    paths_[i] = path_table(o);
     frames_[i] = Frame2(o.pose);
-    max_speed_ = std::max(max_speed_, point_speed_mps(o, path_cum_[i]));
+    max_speed_ = std::max(max_speed_, point_speed_mps(o, paths_[i]));
     if (b.moving) {
       moving_.push_back(static_cast<std::uint32_t>(i));
       continue;
@@ -78,7 +78,7 @@ ObstacleSet::ObstacleSet(std::vector<Obstacle> obstacles, double cell_m)
 }
 
 Pose2 ObstacleSet::pose(int i, double t_s) const {
-  return bodies_[i].moving ? pose_at(obstacles_[i], t_s, path_cum_[i]) : obstacles_[i].pose;
+  return bodies_[i].moving ? pose_at(obstacles_[i], t_s, paths_[i]) : obstacles_[i].pose;
 }
 
 }  // namespace brisa

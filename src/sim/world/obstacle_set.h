@@ -95,7 +95,7 @@ class ObstacleSet {
   std::vector<ObstacleBody> bodies_;
   std::vector<Vec2> vertices_;
   std::vector<Frame2> frames_;                  ///< static obstacles' frames (moving: unused)
-  std::vector<std::vector<double>> path_cum_;   ///< WaypointPath leg lengths
+  std::vector<PathTable> paths_;                ///< a WaypointPath's tables
   std::vector<std::uint32_t> static_, moving_;  ///< obstacle indices
   UniformGrid grid_;
   double max_speed_ = 0.0;

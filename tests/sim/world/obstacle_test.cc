@@ -74,7 +74,7 @@ TEST(ObstacleMotion, ConstantVelocityIsLinearInTime) {
 TEST(ObstacleMotion, WaypointPathStopsAtTheEndOrLoops) {
   Obstacle o = buoy(0, 0);
   o.motion = WaypointPath{{{0, 0}, {10, 0}, {10, 10}}, 2.0, false};
-  auto cum = path_lengths(o.motion);
+  auto cum = path_table(o);
   Pose2 p = pose_at(o, 2.5, cum);  // 5 m along leg 0 (north)
   EXPECT_NEAR(p.north_m, 5.0, 1e-12);
   EXPECT_NEAR(p.east_m, 0.0, 1e-12);
@@ -88,9 +88,9 @@ TEST(ObstacleMotion, WaypointPathStopsAtTheEndOrLoops) {
   EXPECT_NEAR(p.east_m, 10.0, 1e-12);
 
   o.motion = WaypointPath{{{0, 0}, {10, 0}, {10, 10}}, 2.0, true};
-  cum = path_lengths(o.motion);
+  cum = path_table(o);
   const double total = 20.0 + std::sqrt(200.0);
-  ASSERT_NEAR(cum.back(), total, 1e-12);
+  ASSERT_NEAR(cum.cum.back(), total, 1e-12);
   p = pose_at(o, (20.0 + 0.5 * std::sqrt(200.0)) / 2.0, cum);  // middle of the closing leg
   EXPECT_NEAR(p.north_m, 5.0, 1e-9);
   EXPECT_NEAR(p.east_m, 5.0, 1e-9);
@@ -100,42 +100,78 @@ TEST(ObstacleMotion, WaypointPathStopsAtTheEndOrLoops) {
   EXPECT_NEAR(p.east_m, 0.0, 1e-9);
 }
 
+// The fastest sampled speed of the box's corners along its path over
+// `seconds`, and the largest heading change between samples (dt 0.01 s).
+struct PathSamples {
+  double fastest = 0.0, largest_turn = 0.0;
+};
+PathSamples sample_path(const Obstacle& o, double half_length, double half_width, double seconds) {
+  const PathTable path = path_table(o);
+  const Vec2 corners[4] = {{half_length, half_width}, {half_length, -half_width}, {-half_length, half_width},
+                           {-half_length, -half_width}};
+  const double dt = 0.01;
+  PathSamples r;
+  for (double t = 0.0; t < seconds; t += dt) {
+    const Pose2 a = pose_at(o, t, path), b = pose_at(o, t + dt, path);
+    r.largest_turn = std::max(r.largest_turn, std::abs(wrap_pi(b.heading_rad - a.heading_rad)));
+    for (const Vec2& c : corners)
+      r.fastest = std::max(r.fastest, (Frame2(b).to_world(c) - Frame2(a).to_world(c)).norm() / dt);
+  }
+  return r;
+}
+
 // A vessel on a path turns through its corners: its heading changes over
 // its reach either side of the corner (no jump of its ends), and no point of
 // it moves faster than ObstacleSet::max_speed_mps says (check_motion's bound).
 TEST(ObstacleMotion, APathTurnsThroughItsCornersWithoutAJump) {
   Obstacle vessel{Box{5.0, 1.0}, {}, WaypointPath{{{0, 0}, {50, 0}, {50, 50}, {0, 50}}, 3.0, true}, "ferry"};
-  const auto cum = path_lengths(vessel.motion);
+  const PathTable path = path_table(vessel);
   const double reach = std::hypot(5.0, 1.0);
   // at the corner (50, 0), reached at 50 m: halfway through the 90 deg turn
-  const Pose2 at_corner = pose_at(vessel, 50.0 / 3.0, cum);
+  const Pose2 at_corner = pose_at(vessel, 50.0 / 3.0, path);
   EXPECT_NEAR(at_corner.north_m, 50.0, 1e-9);
   EXPECT_NEAR(at_corner.east_m, 0.0, 1e-9);
   EXPECT_NEAR(at_corner.heading_rad, kPi / 4, 1e-9);
   // outside the turn, the leg's heading; the turn's ends at +-reach
-  EXPECT_NEAR(pose_at(vessel, (50.0 - reach - 0.01) / 3.0, cum).heading_rad, 0.0, 1e-12);
-  EXPECT_NEAR(pose_at(vessel, (50.0 + reach + 0.01) / 3.0, cum).heading_rad, kPi / 2, 1e-12);
+  EXPECT_NEAR(pose_at(vessel, (50.0 - reach - 0.01) / 3.0, path).heading_rad, 0.0, 1e-12);
+  EXPECT_NEAR(pose_at(vessel, (50.0 + reach + 0.01) / 3.0, path).heading_rad, kPi / 2, 1e-12);
   // the loop's closing corner at (0, 0), at the start: from the closing leg's west (-90 deg)
-  // to the first leg's north, through -45
-  EXPECT_NEAR(wrap_pi(pose_at(vessel, 0.0, cum).heading_rad + kPi / 4), 0.0, 1e-9);
+  // to the first leg's north, through -45; and the same a lap later
+  EXPECT_NEAR(wrap_pi(pose_at(vessel, 0.0, path).heading_rad + kPi / 4), 0.0, 1e-9);
+  EXPECT_NEAR(wrap_pi(pose_at(vessel, 200.0 / 3.0, path).heading_rad + kPi / 4), 0.0, 1e-9);
 
-  const ObstacleSet set({vessel});
-  const double v_max = set.max_speed_mps();
-  EXPECT_NEAR(v_max, 3.0 * (1.0 + (kPi / 2) / (2.0 * reach) * reach), 1e-12);  // 3 (1 + pi/4)
-  const Vec2 corners[4] = {{5, 1}, {5, -1}, {-5, 1}, {-5, -1}};
-  const double dt = 0.01;
-  double fastest = 0.0, largest_turn = 0.0;
-  for (double t = 0.0; t < 4 * 50.0 / 3.0; t += dt) {
-    const Pose2 a = pose_at(vessel, t, cum), b = pose_at(vessel, t + dt, cum);
-    largest_turn = std::max(largest_turn, std::abs(wrap_pi(b.heading_rad - a.heading_rad)));
-    for (const Vec2& c : corners) {
-      const Vec2 pa = Frame2(a).to_world(c), pb = Frame2(b).to_world(c);
-      fastest = std::max(fastest, (pb - pa).norm() / dt);
-    }
+  const double v_max = ObstacleSet({vessel}).max_speed_mps();
+  EXPECT_NEAR(v_max, 3.0 * (1.0 + kPi / 4), 1e-9);  // 3 (1 + reach (pi/2) / (2 reach))
+  const PathSamples s = sample_path(vessel, 5.0, 1.0, 2 * 200.0 / 3.0);
+  EXPECT_LE(s.fastest, v_max * (1.0 + 1e-9));
+  EXPECT_GT(s.fastest, 3.5);          // the ends do swing faster than the path speed ...
+  EXPECT_LT(s.largest_turn, 0.01);    // ... but the heading never jumps (it did by 90 deg)
+}
+
+// Sharp and degenerate paths keep the bound finite and small: a U-turn
+// through a 1 mm leg, a two-point shuttle (two 180 deg turns), short legs.
+TEST(ObstacleMotion, UTurnsAndShortLegsKeepThePointSpeedBounded) {
+  const std::vector<std::vector<Vec2>> paths = {
+      {{0, 0}, {50, 0}, {50, 0.001}, {0, 0.001}},       // U-turn through a 1 mm leg
+      {{0, 0}, {20, 0}},                                 // shuttle (loop)
+      {{0, 0}, {1, 0}, {1, 1}, {2, 1}, {2, 2}, {3, 2}},  // a staircase of 1 m legs
+  };
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const Obstacle o{Box{5.0, 1.0}, {}, WaypointPath{paths[i], 2.0, i == 1}, ""};
+    const double v_max = ObstacleSet({o}).max_speed_mps();
+    // 2 (1 + pi/2) for the U-turns, 5.2 for the 5 m staircase (its window is half the path, under
+    // the reach); turning each corner within half its legs gave 2.4e4 m/s for the 1 mm leg
+    EXPECT_LT(v_max, 6.0) << i;
+    const PathSamples s = sample_path(o, 5.0, 1.0, 60.0);
+    EXPECT_LE(s.fastest, v_max * (1.0 + 1e-9)) << i;
+    EXPECT_LT(s.largest_turn, 0.02) << i;
   }
-  EXPECT_LE(fastest, v_max * (1.0 + 1e-9));
-  EXPECT_GT(fastest, 3.5);  // the ends do swing faster than the path speed ...
-  EXPECT_LT(largest_turn, 0.01);  // ... but the heading never jumps (it did by 90 deg)
+  // a loop written with its first point repeated is an error (its closing leg has no length)
+  Obstacle closed = buoy(0, 0);
+  closed.motion = WaypointPath{{{0, 0}, {10, 0}, {10, 10}, {0, 0}}, 1.0, true};
+  EXPECT_NE(obstacle_problem(closed).find("repeats its first"), std::string::npos) << obstacle_problem(closed);
+  std::get<WaypointPath>(closed.motion).loop = false;  // an open path may end where it began
+  EXPECT_EQ(obstacle_problem(closed), "");
 }
 
 TEST(HullFootprint, EboatOutlineHasTheSpecLengthAndBeam) {
