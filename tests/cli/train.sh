@@ -91,6 +91,15 @@ printf 'junk row\n' >> "$TMP/old/monitor.csv"
 "$BRISA" train --resume "$TMP/old" --steps 192 --quiet 2> "$TMP/old.err" || fail "resume with an old checkpoint.log failed"
 grep -q "warning" "$TMP/old.err" && fail "an old-format checkpoint.log was warned about: $(cat "$TMP/old.err")"
 grep -q "junk" "$TMP/old/monitor.csv" && fail "an old-format checkpoint.log did not cut monitor.csv back"
+# without checkpoint.log, or with progress.csv gone, the resume says it cannot restore the logs;
+# a progress.csv made again gets its header
+rm "$TMP/old/checkpoint.log"
+"$BRISA" train --resume "$TMP/old" --steps 256 --quiet 2> "$TMP/old.err" || fail "resume without checkpoint.log failed"
+grep -q "warning: no .*checkpoint.log" "$TMP/old.err" || fail "no warning without checkpoint.log: $(cat "$TMP/old.err")"
+rm "$TMP/old/progress.csv"
+"$BRISA" train --resume "$TMP/old" --steps 320 --quiet 2> "$TMP/old.err" || fail "resume without progress.csv failed"
+grep -q "warning: monitor.csv or progress.csv is missing" "$TMP/old.err" || fail "no warning without progress.csv: $(cat "$TMP/old.err")"
+head -1 "$TMP/old/progress.csv" | grep -q "^timesteps," || fail "a progress.csv made again has no header"
 printf 'mine\n' > "$TMP/part/notes.txt"
 expect_rc 2 "$BRISA" train --env CartPole-v1 --config ppo_cartpole --steps 64 --seed 1 --out "$TMP/part" --quiet
 grep -q "^mine" "$TMP/part/notes.txt" && [ -e "$TMP/part/policy.pt" ] || fail "a refused train touched --out"

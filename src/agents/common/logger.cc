@@ -104,34 +104,44 @@ TrainLogger::TrainLogger(const std::string& dir, const std::string& env_id, bool
     : tty_(isatty(fileno(stderr)) != 0), quiet_(quiet) {
   const std::string monitor = dir + "/monitor.csv", progress = dir + "/progress.csv";
   monitor_path_ = monitor, progress_path_ = progress;
-  LogState st;
-  const std::string log_path = dir + "/checkpoint.log";
-  const bool have_state = append && read_state(log_path, st);
-  if (append && !have_state && std::filesystem::exists(log_path))
-    std::fprintf(stderr, "brisa: warning: %s cannot be read: the logs are appended to as they are (rows after the "
-                 "checkpoint may repeat; the last-100 window and the clock restart)\n", log_path.c_str());
-  if (have_state && st.timesteps >= 0 && st.timesteps != checkpoint_timesteps) {
-    // the run stopped between writing checkpoint.pt and checkpoint.log
-    std::fprintf(stderr, "brisa: warning: %s is of step %ld, checkpoint.pt of step %ld: the logs are appended "
-                 "to as they are (rows after the checkpoint may repeat; the last-100 window restarts)\n",
-                 log_path.c_str(), st.timesteps, checkpoint_timesteps);
-    wall_offset_s_ = st.wall_s;  // the clock goes on from the older checkpoint
-  } else if (have_state && std::filesystem::exists(monitor) && std::filesystem::exists(progress) &&
-             std::filesystem::file_size(monitor) >= st.monitor_bytes &&
-             std::filesystem::file_size(progress) >= st.progress_bytes) {
-    std::filesystem::resize_file(monitor, st.monitor_bytes);  // rows after the checkpoint come again
-    std::filesystem::resize_file(progress, st.progress_bytes);
-    window_ = st.window;
-    wall_offset_s_ = st.wall_s;
-  }
+  if (append) restore(dir, checkpoint_timesteps);
   const bool had_monitor = append && std::filesystem::exists(monitor);
   monitor_ = open_csv(monitor, append);
   if (!had_monitor) {
     const auto t0 = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
     std::fprintf(monitor_, "#{\"t_start\": %.3f, \"env_id\": \"%s\"}\nr,l,t,is_success\n", t0, env_id.c_str());
   }
-  progress_ = open_csv(progress, append && std::filesystem::exists(progress));
-  if (append) columns_ = {"resumed"};  // keep the existing header
+  const bool had_progress = append && std::filesystem::exists(progress);
+  progress_ = open_csv(progress, had_progress);
+  if (had_progress) columns_ = {"resumed"};  // keep the existing header (a new file gets one)
+}
+
+// Cuts the CSVs back to the checkpoint and restores the window and the
+// clock from DIR/checkpoint.log; says so when it cannot.
+void TrainLogger::restore(const std::string& dir, long checkpoint_timesteps) {
+  const std::string log_path = dir + "/checkpoint.log";
+  const auto warn = [&](const std::string& why, const char* restarts) {
+    std::fprintf(stderr, "brisa: warning: %s: the logs are appended to as they are (rows written after the "
+                 "checkpoint may repeat; %s)\n", why.c_str(), restarts);
+  };
+  constexpr const char* kBoth = "the last-100 window and the clock restart";
+  LogState st;
+  if (!std::filesystem::exists(log_path)) return warn("no " + log_path, kBoth);
+  if (!read_state(log_path, st)) return warn(log_path + " cannot be read", kBoth);
+  if (st.timesteps >= 0 && st.timesteps != checkpoint_timesteps) {  // stopped between the two writes
+    wall_offset_s_ = st.wall_s;  // the clock goes on from the older checkpoint
+    return warn(log_path + " is of step " + std::to_string(st.timesteps) + ", checkpoint.pt of step " +
+                    std::to_string(checkpoint_timesteps),
+                "the last-100 window restarts");
+  }
+  std::error_code ec;
+  const auto size = [&](const std::string& f) { return std::filesystem::file_size(f, ec); };
+  if (size(monitor_path_) < st.monitor_bytes || ec || size(progress_path_) < st.progress_bytes || ec)
+    return warn("monitor.csv or progress.csv is missing or shorter than " + log_path + " says", kBoth);
+  std::filesystem::resize_file(monitor_path_, st.monitor_bytes);  // rows after the checkpoint come again
+  std::filesystem::resize_file(progress_path_, st.progress_bytes);
+  window_ = st.window;
+  wall_offset_s_ = st.wall_s;
 }
 
 TrainLogger::~TrainLogger() {

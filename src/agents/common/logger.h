@@ -65,6 +65,8 @@ class TrainLogger {
   double wall_offset_s() const { return wall_offset_s_; }
 
  private:
+  void restore(const std::string& dir, long checkpoint_timesteps);
+
   std::FILE* monitor_ = nullptr;
   std::FILE* progress_ = nullptr;
   std::string monitor_path_, progress_path_;

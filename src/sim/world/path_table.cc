@@ -79,14 +79,16 @@ PathTable make_path_table(const WaypointPath& w, double reach_m) {
   t.half_window_m = std::min(std::max(reach_m, 0.0), 0.5 * total);
   // The fastest point: the path speed plus the reach times the turn rate
   // v (h(s + r) - h(s - r)) / 2r, which is constant between the arc lengths
-  // cum_k +- r: its largest |value| is at one of the midpoints between them.
+  // cum_k +- r (a loop's taken modulo its length): its largest |value| is at
+  // one of the midpoints between them.
   double turn = 0.0;  // the largest |h(s + r) - h(s - r)|
   const double r = t.half_window_m;
   if (r > 0.0) {
     std::vector<double> edges = {0.0, total};
     for (const double c : t.cum)
       for (const double e : {c - r, c + r})
-        if (e > 0.0 && e < total) edges.push_back(e);
+        for (const double x : {e - total, e, e + total})
+          if (x > 0.0 && x < total && (w.loop || x == e)) edges.push_back(x);
     std::sort(edges.begin(), edges.end());
     for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
       const double s = 0.5 * (edges[i] + edges[i + 1]);

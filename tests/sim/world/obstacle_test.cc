@@ -155,16 +155,21 @@ TEST(ObstacleMotion, UTurnsAndShortLegsKeepThePointSpeedBounded) {
       {{0, 0}, {50, 0}, {50, 0.001}, {0, 0.001}},       // U-turn through a 1 mm leg
       {{0, 0}, {20, 0}},                                 // shuttle (loop)
       {{0, 0}, {1, 0}, {1, 1}, {2, 1}, {2, 2}, {3, 2}},  // a staircase of 1 m legs
+      {{2, 1}, {1, 1}, {2, 1}, {1, 2}},                  // a short loop whose turns straddle its start
   };
   for (std::size_t i = 0; i < paths.size(); ++i) {
-    const Obstacle o{Box{5.0, 1.0}, {}, WaypointPath{paths[i], 2.0, i == 1}, ""};
+    // the last, a 1.5 x 0.5 box at 1 m/s: its bound missed the window edges that wrap past the
+    // loop's start (3.75 for 5.32 m/s)
+    const bool last = i + 1 == paths.size();
+    const double hl = last ? 1.5 : 5.0, hw = last ? 0.5 : 1.0;
+    const Obstacle o{Box{hl, hw}, {}, WaypointPath{paths[i], last ? 1.0 : 2.0, i == 1 || last}, ""};
     const double v_max = ObstacleSet({o}).max_speed_mps();
     // 2 (1 + pi/2) for the U-turns, 5.2 for the 5 m staircase (its window is half the path, under
     // the reach); turning each corner within half its legs gave 2.4e4 m/s for the 1 mm leg
     EXPECT_LT(v_max, 6.0) << i;
-    const PathSamples s = sample_path(o, 5.0, 1.0, 60.0);
+    const PathSamples s = sample_path(o, hl, hw, 60.0);
     EXPECT_LE(s.fastest, v_max * (1.0 + 1e-9)) << i;
-    EXPECT_LT(s.largest_turn, 0.02) << i;
+    EXPECT_LT(s.largest_turn, 0.05) << i;  // per 0.01 s: turning (the short loop at 2.7 rad/s), no jump
   }
   // a loop written with its first point repeated is an error (its closing leg has no length)
   Obstacle closed = buoy(0, 0);
