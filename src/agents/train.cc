@@ -35,6 +35,10 @@ TrainResult train(const TrainOptions& o, const AgentConfig& config) {
   if (o.resume) {
     if (!std::filesystem::exists(checkpoint)) throw std::runtime_error("nothing to resume: no " + checkpoint);
     algo->load_checkpoint(checkpoint);
+    if (algo->timesteps() >= o.total_steps)
+      throw std::runtime_error("nothing to train: the run in " + o.out_dir + " is at step " +
+                               std::to_string(algo->timesteps()) + " and --steps " + std::to_string(o.total_steps) +
+                               " is the total; give a larger one");
   }
   if (o.before_writing) o.before_writing();
   std::filesystem::create_directories(o.out_dir);

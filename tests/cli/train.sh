@@ -82,22 +82,27 @@ mv "$TMP/ckpt.pt" "$TMP/part/checkpoint.pt"
 # checkpoint.log of another step than checkpoint.pt (a run stopped between the two
 # writes): warned about, the logs are kept as they are, the run goes on
 sed -i 's/^timesteps .*/timesteps 7/' "$TMP/part/checkpoint.log"
-"$BRISA" train --resume "$TMP/part" --steps 128 --quiet 2> "$TMP/resume.err" || fail "resume with a stale checkpoint.log failed"
+"$BRISA" train --resume "$TMP/part" --steps 512 --quiet 2> "$TMP/resume.err" || fail "resume with a stale checkpoint.log failed"
 grep -q "checkpoint.log is of step 7" "$TMP/resume.err" || fail "no warning about the stale checkpoint.log: $(cat "$TMP/resume.err")"
 # a checkpoint.log of the format before it recorded its step is still used
 expect_rc 0 "$BRISA" train --env CartPole-v1 --config ppo_cartpole --steps 128 --seed 1 --out "$TMP/old" --quiet
 sed -i '/^timesteps /d' "$TMP/old/checkpoint.log"
 printf 'junk row\n' >> "$TMP/old/monitor.csv"
-"$BRISA" train --resume "$TMP/old" --steps 192 --quiet 2> "$TMP/old.err" || fail "resume with an old checkpoint.log failed"
+"$BRISA" train --resume "$TMP/old" --steps 512 --quiet 2> "$TMP/old.err" || fail "resume with an old checkpoint.log failed"
 grep -q "warning" "$TMP/old.err" && fail "an old-format checkpoint.log was warned about: $(cat "$TMP/old.err")"
 grep -q "junk" "$TMP/old/monitor.csv" && fail "an old-format checkpoint.log did not cut monitor.csv back"
 # without checkpoint.log, or with progress.csv gone, the resume says it cannot restore the logs;
 # a progress.csv made again gets its header
 rm "$TMP/old/checkpoint.log"
-"$BRISA" train --resume "$TMP/old" --steps 256 --quiet 2> "$TMP/old.err" || fail "resume without checkpoint.log failed"
+"$BRISA" train --resume "$TMP/old" --steps 768 --quiet 2> "$TMP/old.err" || fail "resume without checkpoint.log failed"
 grep -q "warning: no .*checkpoint.log" "$TMP/old.err" || fail "no warning without checkpoint.log: $(cat "$TMP/old.err")"
 rm "$TMP/old/progress.csv"
-"$BRISA" train --resume "$TMP/old" --steps 320 --quiet 2> "$TMP/old.err" || fail "resume without progress.csv failed"
+"$BRISA" train --resume "$TMP/old" --steps 1024 --quiet 2> "$TMP/old.err" || fail "resume without progress.csv failed"
+# a resume to a total the run has reached trains nothing: an error, the run untouched
+cp "$TMP/old/train.json" "$TMP/old_train.json"
+expect_rc 1 "$BRISA" train --resume "$TMP/old" --steps 1024 --quiet
+cmp -s "$TMP/old/train.json" "$TMP/old_train.json" || fail "a resume with nothing to train rewrote train.json"
+expect_in "$ERR" "nothing to train: the run in"
 grep -q "warning: monitor.csv or progress.csv is missing" "$TMP/old.err" || fail "no warning without progress.csv: $(cat "$TMP/old.err")"
 head -1 "$TMP/old/progress.csv" | grep -q "^timesteps," || fail "a progress.csv made again has no header"
 printf 'mine\n' > "$TMP/part/notes.txt"
