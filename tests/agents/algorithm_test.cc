@@ -102,23 +102,17 @@ TEST(Sac, ResumingAFullBufferIntoAnotherSizeIsAnError) {
   a->iterate(1000);  // 1000 transitions: the ring is full
   const std::string ckpt = temp_path("sac_full.pt");
   a->save_checkpoint(ckpt);
-  c.sac.buffer_size = 600;
-  TrainVecEnv env_b(train_env_factory("Eboat63-v0"), 2, 1);
-  auto b = make("sac", c, env_b);
-  try {
-    b->load_checkpoint(ckpt);
-    ADD_FAILURE() << "a full buffer of 300 loaded into one of 600";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("resume with buffer_size 300"), std::string::npos) << e.what();
-  }
-  c.sac.buffer_size = 200;  // smaller: the same message (it said only "larger than buffer_size")
-  TrainVecEnv env_s(train_env_factory("Eboat63-v0"), 2, 1);
-  auto smaller = make("sac", c, env_s);
-  try {
-    smaller->load_checkpoint(ckpt);
-    ADD_FAILURE() << "a full buffer of 300 loaded into one of 200";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("resume with buffer_size 300"), std::string::npos) << e.what();
+  // larger, and smaller (which said only "larger than buffer_size"): the size to use
+  for (const int size : {600, 200}) {
+    c.sac.buffer_size = size;
+    TrainVecEnv env_b(train_env_factory("Eboat63-v0"), 2, 1);
+    auto b = make("sac", c, env_b);
+    try {
+      b->load_checkpoint(ckpt);
+      ADD_FAILURE() << "a full buffer of 300 loaded into one of " << size;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("resume with buffer_size 300"), std::string::npos) << e.what();
+    }
   }
   c.sac.buffer_size = 300;
   TrainVecEnv env_c(train_env_factory("Eboat63-v0"), 2, 1);

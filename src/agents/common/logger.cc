@@ -193,7 +193,8 @@ void TrainLogger::save_state(const std::string& path, long timesteps, double wal
   const std::string tmp = path + ".tmp";
   {
     std::ofstream f(tmp);
-    f << "timesteps " << timesteps << "\nwall_s " << std::setprecision(17) << wall_s << "\nmonitor_bytes " << m << "\nprogress_bytes " << p << "\n"
+    f << "timesteps " << timesteps << "\nwall_s " << std::setprecision(17) << wall_s << "\nmonitor_bytes " << m
+      << "\nprogress_bytes " << p << "\n"
       << window_.text();
     if (!f) throw std::runtime_error("cannot write " + tmp);
   }

@@ -40,18 +40,21 @@ double number_at(const py::handle& x, const std::string& where, const std::strin
   }
 }
 
+// A [north, east] pair, else ValueError "<where>: '<key>' <shape>".
+brisa::Vec2 pair_from(const py::handle& v, const std::string& where, const std::string& key, const char* shape) {
+  if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v) || py::len(v) != 2)
+    throw py::value_error(where + ": '" + key + "' " + shape);
+  const py::sequence ne = py::reinterpret_borrow<py::sequence>(v);
+  return {number_at(ne[0], where, key), number_at(ne[1], where, key)};
+}
+
 // [[n, e], ...] of at least `min_points` pairs.
 std::vector<brisa::Vec2> points_from(const py::handle& x, const std::string& where, const std::string& key,
                                      std::size_t min_points) {
   if (!py::isinstance<py::sequence>(x) || py::isinstance<py::str>(x))
     throw py::value_error(where + ": '" + key + "' must be a list of [north_m, east_m] pairs");
   std::vector<brisa::Vec2> out;
-  for (const py::handle v : x) {
-    if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v) || py::len(v) != 2)
-      throw py::value_error(where + ": '" + key + "' holds [north_m, east_m] pairs");
-    const py::sequence ne = py::reinterpret_borrow<py::sequence>(v);
-    out.emplace_back(number_at(ne[0], where, key), number_at(ne[1], where, key));
-  }
+  for (const py::handle v : x) out.push_back(pair_from(v, where, key, "holds [north_m, east_m] pairs"));
   if (out.size() < min_points)
     throw py::value_error(where + ": '" + key + "' needs at least " + std::to_string(min_points) + " points");
   return out;
@@ -73,14 +76,8 @@ brisa::Motion motion_from(const py::handle& x, const std::string& where) {
     if (std::find(known.begin(), known.end(), key) == known.end())
       throw py::value_error(where + ": motion: unknown key '" + key + "'");
   }
-  if (velocity) {
-    const py::handle v = m["velocity_ne_mps"];
-    if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v) || py::len(v) != 2)
-      throw py::value_error(where + ": motion: 'velocity_ne_mps' must be [north, east] [m/s]");
-    const py::sequence ne = py::reinterpret_borrow<py::sequence>(v);
-    return brisa::ConstantVelocity{
-        brisa::Vec2(number_at(ne[0], where, "velocity_ne_mps"), number_at(ne[1], where, "velocity_ne_mps"))};
-  }
+  if (velocity)
+    return brisa::ConstantVelocity{pair_from(m["velocity_ne_mps"], where, "velocity_ne_mps", "must be [north, east] [m/s]")};
   if (!m.contains("speed_mps")) throw py::value_error(where + ": motion: missing key 'speed_mps'");
   brisa::WaypointPath p;
   p.points = points_from(m["path_ne_m"], where, "path_ne_m", 2);

@@ -225,26 +225,25 @@ TEST(BoatYaml, UnphysicalMassPropertiesAreRejected) {
     EXPECT_EQ(d->line, line_of(text, c.line_of)) << c.to;
     EXPECT_EQ("inertia_kgm2: " + d->value, c.to);  // the six numbers, as written
   }
+  // the rule a boat file's compilation gives for `key`
+  const auto compile_rule = [&](const std::string& text, const std::string& key) {
+    const std::string path = dir.write("case.yaml", text);
+    const auto d = find_key(diagnostics_of([&] { load_boat(path); }), key);
+    return d ? d->rule : std::string("(no problem at ") + key + ")";
+  };
   // a moment just under zero (-1 % of the largest) is not rounding
-  {
-    const std::string t2 = replaced(kTinyBoatYaml, "inertia_kgm2: [2, 8, 9, 0, 0, 0]", "inertia_kgm2: [-0.09, 8, 8, 0, 0, 0]");
-    const std::string p2 = dir.write("neg.yaml", t2);
-    const auto d2 = find_key(diagnostics_of([&] { load_boat(p2); }), "mass_elements[0].inertia_kgm2");
-    ASSERT_TRUE(d2);
-    EXPECT_EQ(d2->rule.rfind("a principal moment is negative", 0), 0u) << d2->rule;
-  }
+  EXPECT_EQ(compile_rule(replaced(kTinyBoatYaml, "inertia_kgm2: [2, 8, 9, 0, 0, 0]", "inertia_kgm2: [-0.09, 8, 8, 0, 0, 0]"),
+                         "mass_elements[0].inertia_kgm2")
+                .rfind("a principal moment is negative", 0),
+            0u);
   // one point mass off the axes (the body origin not at it) and no rotational added mass:
   // M_RB + M_A is singular, though rounding leaves Cholesky a tiny positive pivot
-  {
-    std::string t3 = replaced(kTinyBoatYaml, "inertia_kgm2: [2, 8, 9, 0, 0, 0]", "inertia_kgm2: [0, 0, 0, 0, 0, 0]");
-    t3 = replaced(t3, "  - name: keel_bulb\n    mass_kg: 5\n    cg_m: [0, 0, 0.5]\n    inertia_kgm2: [0.01, 0.01, 0.01, 0, 0, 0]\n", "");
-    t3 = replaced(t3, "cg_m: [0, 0, 0.1]", "cg_m: [-0.13, 0, -0.1]");
-    t3 = replaced(t3, "added_mass: [1, 10, 20, 1, 2, 3]", "added_mass: [1, 10, 20, 0, 0, 0]");
-    const std::string p3 = dir.write("point.yaml", t3);
-    const auto d3 = find_key(diagnostics_of([&] { load_boat(p3); }), "mass_elements");
-    ASSERT_TRUE(d3);
-    EXPECT_EQ(d3->rule.rfind("M_RB + M_A is not positive definite", 0), 0u) << d3->rule;
-  }
+  std::string point = replaced(kTinyBoatYaml, "inertia_kgm2: [2, 8, 9, 0, 0, 0]", "inertia_kgm2: [0, 0, 0, 0, 0, 0]");
+  point = replaced(point, "  - name: keel_bulb\n    mass_kg: 5\n    cg_m: [0, 0, 0.5]\n    inertia_kgm2: [0.01, 0.01, 0.01, 0, 0, 0]\n", "");
+  point = replaced(point, "cg_m: [0, 0, 0.1]", "cg_m: [-0.13, 0, -0.1]");
+  point = replaced(point, "added_mass: [1, 10, 20, 1, 2, 3]", "added_mass: [1, 10, 20, 0, 0, 0]");
+  const std::string point_rule = compile_rule(point, "mass_elements");
+  EXPECT_EQ(point_rule.rfind("M_RB + M_A is not positive definite", 0), 0u) << point_rule;
   // two point masses on the z axis with no added mass in yaw: no mass about z
   std::string text = replaced(kTinyBoatYaml, "inertia_kgm2: [2, 8, 9, 0, 0, 0]", "inertia_kgm2: [0, 0, 0, 0, 0, 0]");
   text = replaced(text, "inertia_kgm2: [0.01, 0.01, 0.01, 0, 0, 0]", "inertia_kgm2: [0, 0, 0, 0, 0, 0]");
