@@ -2,12 +2,15 @@
 // every key is required and unknown keys are errors.
 #include "sim/io/boat_yaml.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/units.h"
 #include "sim/io/yaml_reader.h"
 #include "sim/io/yaml_writer.h"
+#include "sim/physics/hydrostatics.h"
 
 namespace brisa {
 
@@ -37,6 +40,28 @@ bool ends_with(const std::string& s, std::string_view tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
+std::string three_digits(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+
+// The calm-water equilibrium every simulation starts from exists (a boat
+// whose CG is too far off the centre line finds none and would start out
+// of balance).
+void refuse_without_equilibrium(const BoatModel& m, const std::string& path, const YamlDiagnostics& d) {
+  const HydrostaticSolution eq = solve_hydrostatic_equilibrium(m);
+  if (eq.converged) return;
+  const Vec3& x = eq.z_phi_theta;
+  const std::string cg = "CG [" + three_digits(m.r_g.x()) + ", " + three_digits(m.r_g.y()) + ", " +
+                         three_digits(m.r_g.z()) + "] m";
+  throw InputError({{path, d.line_of("mass_elements"), "mass_elements", cg,
+                     "no calm-water equilibrium found: after " + std::to_string(kHydrostaticIterations) +
+                         " Newton steps from upright the heave force and roll and pitch moments are still " + three_digits(eq.residual) + " N, N m" +
+                         " (at roll " + three_digits(rad2deg(x[1])) + " deg, pitch " + three_digits(rad2deg(x[2])) +
+                         " deg); bring the CG closer to the hydrostatics grid's centre"}});
+}
+
 }  // namespace
 
 BoatParams parse_boat_params(const std::string& yaml_text, const std::string& file_name) {
@@ -58,7 +83,9 @@ BoatModel load_boat(const std::string& path) {
   const BoatParams p = load_into(path, d);
   d.throw_if_any();
   try {
-    return compile_boat_model(p, path);
+    BoatModel m = compile_boat_model(p, path);
+    refuse_without_equilibrium(m, path, d);
+    return m;
   } catch (const InputError& e) {
     // point the compile-time problems at the line of their key
     std::vector<Diagnostic> ds = e.diagnostics();

@@ -29,11 +29,19 @@ Vec3 hydrostatic_residual(const BoatModel& m, double z, double phi, double theta
   return {f.z(), moment.x(), moment.y()};
 }
 
-Vec3 hydrostatic_equilibrium(const BoatModel& m) {
-  Vec3 x(0.5 * m.strip_radius_m, 0.0, 0.0);  // z, phi, theta
-  for (int iter = 0; iter < 50; ++iter) {
+HydrostaticSolution solve_hydrostatic_equilibrium(const BoatModel& m) {
+  HydrostaticSolution out;
+  Vec3& x = out.z_phi_theta;
+  x = Vec3(0.5 * m.strip_radius_m, 0.0, 0.0);
+  const double tolerance = 1e-9 * m.mass_kg * m.gravity;
+  for (int iter = 0; iter <= kHydrostaticIterations; ++iter) {
     const Vec3 r = hydrostatic_residual(m, x[0], x[1], x[2]);
-    if (r.norm() < 1e-9 * m.mass_kg * m.gravity) break;
+    out.residual = r.norm();
+    if (out.residual < tolerance) {
+      out.converged = true;
+      break;
+    }
+    if (iter == kHydrostaticIterations || !std::isfinite(out.residual)) break;
     Mat3 J;
     for (int j = 0; j < 3; ++j) {
       Vec3 xp = x;
@@ -47,7 +55,9 @@ Vec3 hydrostatic_equilibrium(const BoatModel& m) {
     const double s = std::max({1.0, std::abs(dx[0]) / lim, std::abs(dx[1]) / 0.2, std::abs(dx[2]) / 0.2});
     x += dx / s;
   }
-  return x;
+  return out;
 }
+
+Vec3 hydrostatic_equilibrium(const BoatModel& m) { return solve_hydrostatic_equilibrium(m).z_phi_theta; }
 
 }  // namespace brisa

@@ -59,7 +59,17 @@ inline T area_ratio(const SegmentAreaTable& tab, T u) {
 
 /// Calm-water equilibrium of the free-floating boat at rest: the body-origin
 /// depth z [m] and roll, pitch [rad] where buoyancy balances weight in
-/// heave, roll and pitch (Newton iterations). Returns (z, phi, theta).
+/// heave, roll and pitch (damped Newton iterations from z = R/2, upright).
+struct HydrostaticSolution {
+  Vec3 z_phi_theta = Vec3::Zero();
+  double residual = 0.0;   ///< |(Z, K, M)| at z_phi_theta [N, N m]
+  bool converged = false;  ///< residual under 1e-9 of the weight
+};
+inline constexpr int kHydrostaticIterations = 50;
+HydrostaticSolution solve_hydrostatic_equilibrium(const BoatModel& m);
+
+/// solve_hydrostatic_equilibrium's (z, phi, theta); boat files are refused
+/// when it does not converge (load_boat).
 Vec3 hydrostatic_equilibrium(const BoatModel& m);
 
 /// Heave, roll and pitch generalised force (Z, K, M) of gravity + buoyancy

@@ -261,6 +261,14 @@ TEST(BoatYaml, UnphysicalMassPropertiesAreRejected) {
   ASSERT_TRUE(dh);
   EXPECT_EQ(dh->value, "2005 kg");
   EXPECT_EQ(dh->rule.rfind("the boat sinks: its weight 19669", 0), 0u) << dh->rule;
+  // the CG far off the grid's centre: the Newton solve from upright finds no
+  // attitude that balances it (a metre off the centre line, the boat floats heeled)
+  std::string off = replaced(kTinyBoatYaml, "cg_m: [0, 0, 0.1]", "cg_m: [3, 3, 0.1]");
+  off = replaced(off, "mass_kg: 20", "mass_kg: 100");
+  const std::string off_rule = compile_rule(off, "mass_elements");
+  EXPECT_EQ(off_rule.rfind("no calm-water equilibrium found: after 50 Newton steps from upright", 0), 0u) << off_rule;
+  const std::string heeled = replaced(off, "cg_m: [3, 3, 0.1]", "cg_m: [0, 1, 0.1]");
+  EXPECT_EQ(compile_rule(heeled, "mass_elements"), "(no problem at mass_elements)");
 }
 
 TEST(BoatYaml, BadRayScannerKeysNameTheirLineAndRule) {

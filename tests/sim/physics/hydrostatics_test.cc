@@ -42,6 +42,24 @@ TEST(Hydrostatics, EquilibriumBalancesWeightAndFloatsLevel) {
   EXPECT_LT(r.norm(), 1e-6 * m.mass_kg * m.gravity);
   EXPECT_LT(std::abs(rad2deg(eq[1])), 0.1);
   EXPECT_LT(std::abs(rad2deg(eq[2])), 0.1);
+  const HydrostaticSolution sol = solve_hydrostatic_equilibrium(m);
+  EXPECT_TRUE(sol.converged);
+  EXPECT_LT(sol.residual, 1e-9 * m.mass_kg * m.gravity);
+  EXPECT_EQ(sol.z_phi_theta, eq);
+  EXPECT_DOUBLE_EQ(sol.residual, hydrostatic_residual(m, eq[0], eq[1], eq[2]).norm());
+}
+
+TEST(Hydrostatics, AnUnbalancedBoatIsReportedNotConverged) {
+  // all the weight 3 m off the grid's centre, forward and to starboard: the
+  // solve from upright ends without balance and says so (load_boat refuses it)
+  BoatParams p = eboat().params;
+  for (auto& e : p.mass_elements) e.cg_m += Vec3(3.0, 3.0, 0.0);
+  const BoatModel off = compile_boat_model(p);
+  const HydrostaticSolution sol = solve_hydrostatic_equilibrium(off);
+  EXPECT_FALSE(sol.converged);
+  const Vec3& x = sol.z_phi_theta;
+  EXPECT_DOUBLE_EQ(sol.residual, hydrostatic_residual(off, x[0], x[1], x[2]).norm());
+  EXPECT_GT(sol.residual, 1e-9 * off.mass_kg * off.gravity);
 }
 
 TEST(Hydrostatics, YarasGridOnTheBodyOriginTrimsByTheStern) {
