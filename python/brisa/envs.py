@@ -50,13 +50,15 @@ def _overrides_text(overrides: dict) -> str:
     return json.dumps(overrides) if overrides else ""
 
 
-def _check_action(action, shape) -> np.ndarray:
+def _check_action(action, shape, finite: bool = True) -> np.ndarray:
+    """finite=False leaves the finiteness check to the core (a vector env
+    ignores, and so does not check, the action of an env it resets)."""
     a = np.asarray(action)
     if a.dtype.kind != "f":
         raise ValueError(f"action has dtype {a.dtype}, expected a floating dtype (float32) of shape {shape}")
     if a.shape != shape:
         raise ValueError(f"action has shape {a.shape}, expected {shape} (float32 in [-1, 1])")
-    if not np.all(np.isfinite(a)):
+    if finite and not np.all(np.isfinite(a)):
         raise ValueError(f"action {a.tolist()} has a non-finite value; expected finite values in [-1, 1]")
     if a.dtype != np.float32:  # clipped as the core clips, before float32 could overflow
         a = np.clip(a, -1.0, 1.0)
@@ -196,7 +198,7 @@ class VectorEnv(_VectorBase):
         return obs, self._infos(raw)
 
     def step(self, actions):
-        a = _check_action(actions, self.action_space.shape)
+        a = _check_action(actions, self.action_space.shape, finite=False)
         obs, rewards, terminated, truncated, raw = self._core.step(a)
         return obs, rewards, terminated, truncated, self._infos(raw)
 

@@ -110,9 +110,13 @@ void WaypointEnv::reset(std::optional<std::uint64_t> seed, const ResetOptions& o
   const double d0 = o.waypoint_distance_m.value_or(t.waypoint_distance_m);
   const double bearing = o.waypoint_bearing_rad.value_or(t.waypoint_bearing_rad);
   waypoint_ = Vec2(d0 * std::cos(bearing), d0 * std::sin(bearing));
+  // the box: there when an option places it (the other coordinate drawn) or the draw keeps it
   ResetOptions place = o;
-  if (t.obstacle.enabled && !o.obstacle_ahead_m && empty >= t.obstacle.empty_probability)
-    place.obstacle_ahead_m = ahead, place.obstacle_lateral_m = o.obstacle_lateral_m.value_or(lateral);
+  const bool placed = o.obstacle_ahead_m || o.obstacle_lateral_m;
+  if (t.obstacle.enabled && (placed || empty >= t.obstacle.empty_probability)) {
+    place.obstacle_ahead_m = o.obstacle_ahead_m.value_or(ahead);
+    place.obstacle_lateral_m = o.obstacle_lateral_m.value_or(lateral);
+  }
   place_obstacle(place, bearing);
   d_max_ = max_distance(t.reward, d0);
   steps_ = 0;

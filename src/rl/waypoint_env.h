@@ -48,7 +48,7 @@ struct StepResult {
 struct ResetOptions {
   std::optional<double> wind_speed_mps, wind_from_rad, heading_rad;
   std::optional<double> waypoint_distance_m, waypoint_bearing_rad;
-  std::optional<double> obstacle_ahead_m, obstacle_lateral_m;  ///< place the task's obstacle (always there)
+  std::optional<double> obstacle_ahead_m, obstacle_lateral_m;  ///< place the task's obstacle (then always there; one alone: the other drawn)
   /// The episode's obstacles (world NED frame; the start is the origin)
   /// instead of the task's: any task, the hull contact and the scanner see
   /// them. Builds an ObstacleSet at reset (allocates); ObstacleSet rules.

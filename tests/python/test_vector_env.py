@@ -97,10 +97,24 @@ def test_bad_actions_raise_value_error():
         v.step(np.zeros(3, np.float32))
     bad = np.zeros((2, 3), np.float32)
     bad[1, 2] = np.nan
-    with pytest.raises(ValueError, match="non-finite"):
+    with pytest.raises(ValueError, match=r"actions\[1\]\[2\] = nan: must be finite"):
         v.step(bad)
     with pytest.raises(ValueError, match="dtype"):
         v.step(np.zeros((2, 3), np.int32))
+
+
+def test_a_resetting_envs_action_is_not_checked():
+    # the step that autoresets an env ignores its action (docs/tasks.md), as in C++
+    v = brisa.make_vec("Eboat63-v0", 2, num_threads=1, max_episode_steps=1)
+    v.reset(seed=0)
+    _, _, _, truncated, _ = v.step(np.zeros((2, 3), np.float32))
+    assert truncated.all()
+    nan = np.zeros((2, 3), np.float64)
+    nan[0, 0] = np.nan
+    _, rewards, _, _, _ = v.step(nan)  # resets both
+    assert (rewards == 0).all()
+    with pytest.raises(ValueError, match=r"actions\[0\]\[0\] = nan: must be finite"):  # env 0 steps now
+        v.step(nan)
 
 
 def test_gymnasium_vector_attributes_and_seeded_np_random():

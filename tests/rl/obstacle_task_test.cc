@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "core/units.h"
@@ -52,6 +53,15 @@ TEST(ObstacleTask, ShapesAndTheScannerSeesTheBox) {
   EXPECT_NEAR(seen, 40.0 - 0.75 - 1.2, 0.5);
   EXPECT_EQ(obs[5], 1.0f);  // nothing in the outer sectors: max range
   EXPECT_EQ(obs[9], 1.0f);
+  // 5 m to one side, 15 m ahead: in that side's sector only (sectors port to starboard)
+  for (const double lateral : {5.0, -5.0}) {
+    ResetOptions o = box_ahead(15.0);
+    o.obstacle_lateral_m = lateral;
+    env->reset(0, o, obs.data(), info);
+    const std::size_t near_side = lateral > 0 ? 8 : 6, far_side = lateral > 0 ? 6 : 8;
+    EXPECT_LT(obs[near_side], 0.0f) << lateral;  // within 30 m
+    EXPECT_EQ(obs[far_side], 1.0f) << lateral;
+  }
 }
 
 TEST(ObstacleTask, ResetOptionsCanGiveAnyTaskItsObstacles) {
@@ -116,20 +126,75 @@ TEST(ObstacleTask, AnOracleThatSteersAroundAvoidsItAndArrives) {
   EXPECT_TRUE(r.info.is_success);
 }
 
+// The box's (ahead, lateral) in the start -> waypoint frame (+ lateral: to the
+// right facing the waypoint), or nothing.
+std::optional<Vec2> box_along_and_across(const WaypointEnv& env) {
+  if (env.obstacles().size() == 0) return std::nullopt;
+  const Pose2& p = env.obstacles().obstacle(0).pose;
+  const Vec2 w = env.waypoint_ne().normalized();
+  return Vec2(p.north_m * w.x() + p.east_m * w.y(), -p.north_m * w.y() + p.east_m * w.x());
+}
+
 TEST(ObstacleTask, TheBoxIsPlacedFromTheEnvRngOrLeftOut) {
   auto env = make_env("Eboat93-v0");
   std::vector<float> obs(10);
   EnvInfo info;
   int empty = 0;
+  double ahead_lo = 1e9, ahead_hi = -1e9, lateral_lo = 1e9, lateral_hi = -1e9;
   for (std::uint64_t seed = 0; seed < 120; ++seed) {
     env->reset(seed, {}, obs.data(), info);
-    empty += env->obstacles().size() == 0;
+    const auto box = box_along_and_across(*env);
+    if (!box) {
+      ++empty;
+      continue;
+    }
+    ahead_lo = std::min(ahead_lo, box->x()), ahead_hi = std::max(ahead_hi, box->x());
+    lateral_lo = std::min(lateral_lo, box->y()), lateral_hi = std::max(lateral_hi, box->y());
+    env->reset(seed, {}, obs.data(), info);  // the same seed, the same place
+    EXPECT_EQ(box_along_and_across(*env), box) << seed;
   }
   EXPECT_GT(empty, 2);   // about 1 in 12
   EXPECT_LT(empty, 25);
+  // uniform over 40-80 m along the line and -5..5 m across it (docs/tasks.md)
+  EXPECT_GE(ahead_lo, 40.0 - 1e-9);
+  EXPECT_LT(ahead_lo, 45.0);
+  EXPECT_LE(ahead_hi, 80.0 + 1e-9);
+  EXPECT_GT(ahead_hi, 75.0);
+  EXPECT_GE(lateral_lo, -5.0 - 1e-9);
+  EXPECT_LT(lateral_lo, -4.0);
+  EXPECT_LE(lateral_hi, 5.0 + 1e-9);
+  EXPECT_GT(lateral_hi, 4.0);
   auto plain = make_env("Eboat63-v0");
   plain->reset(0, {}, obs.data(), info);
   EXPECT_EQ(plain->obstacles().size(), 0);
+}
+
+TEST(ObstacleTask, OneBoxOptionPlacesItAndLeavesTheOtherCoordinateDrawn) {
+  auto env = make_env("Eboat93-v0");
+  std::vector<float> obs(10);
+  EnvInfo info;
+  ResetOptions across, along;
+  across.obstacle_lateral_m = 3.0;
+  along.obstacle_ahead_m = 50.0;
+  double drawn_lo = 1e9, drawn_hi = -1e9;
+  for (std::uint64_t seed = 0; seed < 48; ++seed) {  // empty draws among them (about 1 in 12)
+    env->reset(seed, across, obs.data(), info);
+    const auto a = box_along_and_across(*env);
+    ASSERT_TRUE(a) << seed;  // always there
+    EXPECT_NEAR(a->y(), 3.0, 1e-9);
+    env->reset(seed, along, obs.data(), info);
+    const auto b = box_along_and_across(*env);
+    ASSERT_TRUE(b) << seed;
+    EXPECT_NEAR(b->x(), 50.0, 1e-9);
+    drawn_lo = std::min(drawn_lo, b->y()), drawn_hi = std::max(drawn_hi, b->y());
+    env->reset(seed, {}, obs.data(), info);  // and what the draw alone gives
+    if (const auto c = box_along_and_across(*env)) {
+      EXPECT_NEAR(a->x(), c->x(), 1e-9);  // the drawn coordinate is the draw's
+      EXPECT_NEAR(b->y(), c->y(), 1e-9);
+    }
+  }
+  EXPECT_LT(drawn_lo, -3.0);  // drawn, not 0
+  EXPECT_GT(drawn_hi, 3.0);
 }
 
 TEST(ObstacleTask, Eboat103EndsOnTheScannerRuleBeforeTheHullTouches) {

@@ -268,6 +268,66 @@ TEST(WaypointEnv, StepGroupGivesEachEnvTheBitsOfStepAlone) {
   EXPECT_GE(ends, 3);  // episodes ended and restarted along the way
 }
 
+// A hurricane (1000 m/s) blows the physics apart: the core flags the state,
+// the env ends the episode with -1 and a zero observation, and a reset sails
+// again. In a step group, the neighbours of the diverged boat are not touched.
+TEST(WaypointEnv, ADivergedPhysicsEndsTheEpisodeWithMinusOne) {
+  ResetOptions storm;
+  storm.wind_speed_mps = 1000.0;
+  auto env = make_env("Eboat63-v0");
+  const Episode ep = run_episode(*env, 3, [](const float*, float* a) { a[0] = a[1] = a[2] = 0.0f; }, storm);
+  EXPECT_TRUE(ep.last.terminated);
+  EXPECT_FALSE(ep.last.truncated);
+  EXPECT_TRUE(ep.last.info.physics_diverged);
+  EXPECT_FALSE(ep.last.info.is_success);
+  EXPECT_EQ(ep.last.reward, -1.0);
+  EXPECT_LT(ep.rewards.size(), 5u);
+  const std::size_t od = env->observation_space().dim();
+  for (std::size_t i = ep.obs.size() - od; i < ep.obs.size(); ++i) EXPECT_EQ(ep.obs[i], 0.0f) << i;
+  EXPECT_TRUE(env->simulator().state().diverged);
+  const Episode calm = run_episode(*env, 3, random_policy(1));  // the same env, reset
+  EXPECT_FALSE(calm.last.info.physics_diverged);
+  EXPECT_GT(calm.rewards.size(), 5u);
+  for (float x : calm.obs) EXPECT_TRUE(std::isfinite(x));
+
+  constexpr int kEnvs = 4;  // one batched physics step; env 1 in the storm
+  std::vector<std::unique_ptr<WaypointEnv>> grouped, alone;
+  std::vector<float> og(kEnvs * od), oa(kEnvs * od), act(kEnvs * 3, 0.0f);
+  EnvInfo info;
+  for (int i = 0; i < kEnvs; ++i) {
+    grouped.push_back(make_env("Eboat63-v0"));
+    alone.push_back(make_env("Eboat63-v0"));
+    grouped[i]->reset(10 + i, i == 1 ? storm : ResetOptions{}, og.data() + od * i, info);
+    alone[i]->reset(10 + i, i == 1 ? storm : ResetOptions{}, oa.data() + od * i, info);
+  }
+  bool diverged = false;
+  for (int k = 0; k < 5 && !diverged; ++k) {
+    std::vector<WaypointEnv*> envs;
+    std::vector<const float*> acts;
+    std::vector<float*> obs;
+    for (int i = 0; i < kEnvs; ++i) {
+      envs.push_back(grouped[i].get());
+      acts.push_back(act.data() + 3 * i);
+      obs.push_back(og.data() + od * i);
+    }
+    std::vector<StepResult> rg(kEnvs);
+    WaypointEnv::step_group(envs, acts.data(), obs.data(), rg.data());
+    for (int i = 0; i < kEnvs; ++i) {
+      StepResult ra;
+      alone[i]->step(act.data() + 3 * i, oa.data() + od * i, ra);
+      ASSERT_EQ(rg[i].reward, ra.reward) << "env " << i << " step " << k;
+      ASSERT_EQ(rg[i].info.physics_diverged, ra.info.physics_diverged);
+      ASSERT_EQ(grouped[i]->simulator().state().eta, alone[i]->simulator().state().eta);
+      if (i != 1) {
+        ASSERT_FALSE(rg[i].terminated || rg[i].info.physics_diverged) << "env " << i;
+      }
+    }
+    ASSERT_EQ(std::memcmp(og.data(), oa.data(), og.size() * sizeof(float)), 0) << "step " << k;
+    diverged = rg[1].info.physics_diverged;
+  }
+  EXPECT_TRUE(diverged);
+}
+
 TEST(WaypointEnv, Eboat53StartsHeadingAtTheWaypoint) {
   auto env = make_env("Eboat53-v0");
   std::vector<float> obs(5);

@@ -17,7 +17,9 @@
 namespace brisa::agents {
 
 WindSector wind_sector(double a) {
-  const double deg = rad2deg(std::abs(a));
+  // 1e-9 deg up: an angle on a boundary, computed from a bearing and a wind
+  // direction (rounding ~1e-14 deg), counts as on it
+  const double deg = rad2deg(std::abs(wrap_pi(a))) + 1e-9;
   if (deg < 45.0) return WindSector::upwind;
   if (deg < 80.0) return WindSector::close;
   if (deg < 110.0) return WindSector::beam;

@@ -22,7 +22,8 @@ namespace brisa::agents {
 enum class WindSector { upwind, close, beam, broad, downwind };  ///< [0,45) [45,80) [80,110) [110,150) [150,180] deg
 inline constexpr int kWindSectors = 5;
 
-/// The sector of an angle in [0, pi] [rad] (its absolute value is taken).
+/// The sector of an angle [rad], wrapped to [-pi, pi] and its absolute value
+/// taken; within 1e-9 deg under a boundary counts as on it.
 WindSector wind_sector(double wind_off_waypoint_rad);
 /// "upwind", "close", "beam", "broad", "downwind".
 const char* sector_name(WindSector s);

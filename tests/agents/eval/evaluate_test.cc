@@ -125,6 +125,16 @@ TEST(Evaluate, WindSectorsSplitTheAngleOffTheWaypoint) {
                {110, WindSector::broad},   {149.99, WindSector::broad},  {150, WindSector::downwind},
                {180, WindSector::downwind}, {-30, WindSector::upwind},   {-120, WindSector::broad}};
   for (const auto& c : cases) EXPECT_EQ(wind_sector(deg2rad(c.deg)), c.s) << c.deg;
+  // a boundary reached by subtraction, as evaluate() gets it: the wind from 090
+  // and a waypoint placed at bearing -60 deg are 150 deg apart (downwind)
+  const double bearing = std::atan2(100.0 * std::sin(deg2rad(-60.0)), 100.0 * std::cos(deg2rad(-60.0)));
+  const double off = std::abs(wrap_pi(deg2rad(90.0) - bearing));
+  EXPECT_NE(rad2deg(off), 150.0);  // rounding puts it off the boundary
+  EXPECT_EQ(wind_sector(off), WindSector::downwind);
+  EXPECT_EQ(wind_sector(deg2rad(150.0) - 1e-15), WindSector::downwind);
+  EXPECT_EQ(wind_sector(deg2rad(149.999)), WindSector::broad);
+  EXPECT_EQ(wind_sector(2.0 * kPi), WindSector::upwind);  // wrapped: 360 deg is 0
+  EXPECT_EQ(wind_sector(deg2rad(-240.0)), WindSector::broad);  // 120 deg the other way
   EXPECT_STREQ(sector_name(WindSector::upwind), "upwind");
   EXPECT_STREQ(sector_name(WindSector::downwind), "downwind");
 }
