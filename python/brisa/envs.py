@@ -60,8 +60,8 @@ def _check_action(action, shape, finite: bool = True) -> np.ndarray:
         raise ValueError(f"action has shape {a.shape}, expected {shape} (float32 in [-1, 1])")
     if finite and not np.all(np.isfinite(a)):
         raise ValueError(f"action {a.tolist()} has a non-finite value; expected finite values in [-1, 1]")
-    if a.dtype != np.float32:  # clipped as the core clips, before float32 could overflow
-        a = np.clip(a, -1.0, 1.0)
+    if a.dtype != np.float32:  # clipped as the core clips, before float32 could overflow (an inf stays one)
+        a = np.where(np.isinf(a), a, np.clip(a, -1.0, 1.0))
     return a.astype(np.float32, copy=False)
 
 

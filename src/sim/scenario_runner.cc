@@ -169,7 +169,8 @@ const RunStats& ScenarioRunner::run(const RowSink& sink, const ScanSink& scans) 
   if (ran_) return stats_;
   ran_ = true;
   const auto t0 = std::chrono::steady_clock::now();
-  const double dt = scenario_.dt_s, period = scenario_.output.log_period_s;
+  // a period under dt logs every step once, as dt itself does (and never loops per row)
+  const double dt = scenario_.dt_s, period = std::max(scenario_.output.log_period_s, dt);
   std::int64_t row = 0;                       // next row j, due at step_index(j * period)
   std::int64_t row_step = 0;
   std::int64_t k = 0;

@@ -53,6 +53,11 @@ expect_in "$ERR" "refusing to replace"
 [ "$(cat "$TMP/mine/notes.txt")" = keep ] || fail "notes.txt changed"
 echo x >"$TMP/file"
 expect_rc 2 "$BRISA" sim "$TMP/s.yaml" --out "$TMP/file"
+# nor one whose entry of an output's name is a directory (it is the user's)
+mkdir -p "$TMP/named/trajectory.csv" && echo keep >"$TMP/named/trajectory.csv/precious"
+expect_rc 2 "$BRISA" sim "$TMP/s.yaml" --out "$TMP/named" --duration 0.1
+expect_in "$ERR" "it holds 'trajectory.csv', a directory, which"
+[ "$(cat "$TMP/named/trajectory.csv/precious")" = keep ] || fail "a directory named as an output was replaced"
 
 # A trailing slash names the same directory; "." is not an output directory.
 expect_rc 0 "$BRISA" sim "$TMP/s.yaml" --out "$TMP/slash/"

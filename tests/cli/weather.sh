@@ -50,7 +50,20 @@ expect_in "$ERR" "wind.speed_kn = 1e160: must be <= 100 m/s"
 expect_rc 2 "$BRISA" weather "$ROOT/data/scenarios/gusty_triangle.yaml" --duration nan
 expect_rc 2 "$BRISA" weather "$ROOT/data/scenarios/gusty_triangle.yaml" --period nan
 expect_rc 2 "$BRISA" bench --env-seconds nan
-if [ -w /dev/full ]; then expect_rc 1 "$BRISA" weather "$ROOT/data/scenarios/gusty_triangle.yaml" --duration 100 --out /dev/full; fi
+if [ -w /dev/full ]; then
+  expect_rc 1 "$BRISA" weather "$ROOT/data/scenarios/gusty_triangle.yaml" --duration 100 --out /dev/full
+  [ -c /dev/full ] || fail "a failed write to /dev/full removed or replaced it"
+fi
+# A bad scenario leaves an existing --out as it was (rows are staged beside it).
+echo keep >"$TMP/keep.csv"
+expect_rc 3 "$BRISA" weather "$TMP/huge.yaml" --out "$TMP/keep.csv"
+[ "$(cat "$TMP/keep.csv")" = keep ] || fail "a rejected weather truncated or removed --out"
+ls "$TMP" | grep -q brisa-tmp && fail "a staged weather file was left behind"
+# 30 days at most, also when the duration is the scenario's (a 1e9 s scenario would run for hours).
+printf 'version: 1\nduration_s: 1e9\n' >"$TMP/long.yaml"
+expect_rc 2 "$BRISA" weather "$TMP/long.yaml" --period 1e6 --out "$TMP/long.csv"
+expect_in "$ERR" "at most 30 days"
+[ -e "$TMP/long.csv" ] && fail "a refused weather wrote --out"
 # Compass columns in [0, 360): a wind from due north prints 0.00, never -0.00 or 360.00.
 printf 'version: 1\nduration_s: 2\nwind: {speed_kn: 10, from_deg: 0}\n' >"$TMP/north.yaml"
 expect_rc 0 "$BRISA" weather "$TMP/north.yaml" --out "$TMP/north.csv"

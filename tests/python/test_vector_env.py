@@ -1,6 +1,7 @@
 """brisa.VectorEnv: shapes, seed + i, NEXT_STEP autoreset, thread-count
 determinism, bad actions."""
 import hashlib
+import threading
 
 import numpy as np
 import pytest
@@ -115,6 +116,10 @@ def test_a_resetting_envs_action_is_not_checked():
     assert (rewards == 0).all()
     with pytest.raises(ValueError, match=r"actions\[0\]\[0\] = nan: must be finite"):  # env 0 steps now
         v.step(nan)
+    inf = np.zeros((2, 3), np.float64)
+    inf[1, 1] = -np.inf  # float64, which is clipped before the core sees it: still an error
+    with pytest.raises(ValueError, match=r"actions\[1\]\[1\] = -inf: must be finite"):
+        v.step(inf)
 
 
 def test_gymnasium_vector_attributes_and_seeded_np_random():
@@ -137,3 +142,29 @@ def test_info_masks_are_separate_arrays():
 def test_bad_sizes_raise_value_error(num_envs, num_threads):
     with pytest.raises(ValueError, match="num_envs|num_threads"):
         brisa.make_vec("Eboat63-v0", num_envs, num_threads=num_threads)
+
+
+def test_one_vector_env_from_two_python_threads():
+    # calls wait for each other (one at a time on the env's pool); before, this crashed
+    v = brisa.make_vec("Eboat63-v0", 8, num_threads=2, seed=0)
+    v.reset(seed=0)
+    a = np.zeros((8, 3), np.float32)
+    errors = []
+
+    def loop(reset_too):
+        try:
+            for k in range(300):
+                obs, rewards, _, _, infos = v.step(a)
+                assert obs.shape == (8, 5) and np.isfinite(obs).all() and np.isfinite(rewards).all()
+                if reset_too and k % 50 == 0:
+                    v.reset(seed=k)
+                    v.weather(3)
+        except Exception as e:  # noqa: BLE001 - reported below
+            errors.append(repr(e))
+
+    threads = [threading.Thread(target=loop, args=(i == 1,)) for i in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert errors == []

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -118,6 +119,11 @@ TEST(ScenarioRunner, LogPeriodNotAMultipleOfDt) {
 
   s.output.log_period_s = 0.004;  // shorter than dt: one row per step, never twice
   EXPECT_EQ(run_rows(s).size(), 11u);
+  // far shorter: the same, in the same time (it once took a loop turn per period)
+  s.output.log_period_s = 1e-300;
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(run_rows(s).size(), 11u);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
 }
 
 TEST(ScenarioRunner, ScriptedCommandsArePiecewiseConstant) {

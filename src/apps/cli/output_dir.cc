@@ -49,9 +49,14 @@ std::string output_dir_problem(const fs::path& dir, const std::vector<std::strin
   if (!fs::exists(fs::symlink_status(dir, ec))) return "";
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
-    if (std::find(outputs.begin(), outputs.end(), name) == outputs.end())
-      return "refusing to replace --out " + dir.string() + ": it holds '" + name + "', which " + command +
-             " did not write (choose another directory or empty it)";
+    const bool ours = std::find(outputs.begin(), outputs.end(), name) != outputs.end();
+    std::error_code type_ec;
+    const bool file = fs::is_regular_file(entry.symlink_status(type_ec));  // a directory or link of that name is not ours
+    if (!ours || !file)
+      return "refusing to replace --out " + dir.string() + ": it holds '" + name + "', " +
+             (ours ? (fs::is_directory(entry.symlink_status(type_ec)) ? "a directory, " : "not a plain file, ")
+                   : "") +
+             "which " + command + " did not write (choose another directory or empty it)";
   }
   if (ec) return "cannot read --out " + dir.string() + ": " + ec.message();
   return "";

@@ -3,16 +3,21 @@
 // the wind-coupled sea, the elevation there and the current (docs/weather.md).
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <cstring>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "apps/cli/cli_common.h"
 #include "core/rng.h"
 #include "core/units.h"
 #include "sim/io/boat_yaml.h"
+#include "sim/io/number_text.h"
 #include "sim/io/scenario.h"
 #include "sim/scenario_runner.h"
 #include "sim/weather_events.h"
@@ -62,12 +67,25 @@ void write_rows(const Scenario& s, const BoatModel& model, double duration, doub
   }
 }
 
+constexpr double kMaxWeatherDuration_s = 2592000.0;  // 30 days
+
 int run_weather(const WeatherArgs& a) {
   const Scenario s = load_scenario(a.scenario);
   const BoatModel model = load_boat(s.boat_file);
   const double duration = a.duration_s >= 0.0 ? a.duration_s : s.duration_s;
-  std::FILE* f = a.out.empty() ? stdout : std::fopen(a.out.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write " + a.out);
+  if (duration > kMaxWeatherDuration_s) {
+    print_error("brisa weather samples at most 30 days (2592000 s): " + s.file + "'s duration_s is " +
+                format_number(s.duration_s) + " s; give a shorter --duration");
+    return kUsage;
+  }
+  // Rows to a regular --out (or a new one) go to a file beside it, renamed
+  // over it once complete: a bad scenario or a failed write never leaves it
+  // cut short or removed. Anything else (/dev/stdout, a pipe) is written as is.
+  struct stat st {};
+  const bool staged = !a.out.empty() && (::stat(a.out.c_str(), &st) != 0 || S_ISREG(st.st_mode));
+  const std::string tmp = staged ? a.out + ".brisa-tmp-" + std::to_string(::getpid()) : a.out;
+  std::FILE* f = a.out.empty() ? stdout : std::fopen(tmp.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + a.out + " (" + std::strerror(errno) + ")");
   const std::string name = a.out.empty() ? "standard output" : a.out;
   int rc = kOk;
   try {
@@ -78,8 +96,20 @@ int run_weather(const WeatherArgs& a) {
   }
   const bool written = std::fflush(f) == 0 && !std::ferror(f);
   const bool closed = f == stdout || std::fclose(f) == 0;
-  if ((rc != kOk || !(written && closed)) && !a.out.empty()) std::remove(a.out.c_str());  // no partial file
-  if (rc == kOk && !(written && closed)) throw std::runtime_error("cannot write " + name);
+  if (a.out.empty()) {
+    if (rc == kOk && !(written && closed)) throw std::runtime_error("cannot write " + name);
+    return rc;
+  }
+  if (rc != kOk || !(written && closed)) {
+    if (staged) std::remove(tmp.c_str());
+    if (rc == kOk) throw std::runtime_error("cannot write " + name);
+    return rc;
+  }
+  if (staged && std::rename(tmp.c_str(), a.out.c_str()) != 0) {
+    const int err = errno;
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + name + " (" + std::strerror(err) + ")");
+  }
   return rc;
 }
 
@@ -90,7 +120,7 @@ Action add_weather_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("weather", "Print a scenario's weather at its start position as CSV (no boat)");
   sub->add_option("SCENARIO", a->scenario, "Scenario file (YAML)")->required()->type_name("FILE");
   sub->add_option("--duration", a->duration_s, "Seconds to sample, at most 30 days (default: the scenario's duration)")
-      ->check(number_in(0.0, 2592000.0));
+      ->check(number_in(0.0, kMaxWeatherDuration_s));
   sub->add_option("--period", a->period_s, "Seconds between rows (default 1)")->check(number_in(1e-3, 2592000.0));
   sub->add_option("--out", a->out, "CSV file (default: standard output)")->type_name("FILE");
   return [a] { return run_weather(*a); };

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -335,6 +336,7 @@ class PyVectorEnv {
   void set_weather(std::optional<int> index, const py::dict& kw) {
     const WeatherChange c = weather_change(kw);
     check_weather_change(c);  // before any env changes
+    const auto lock = hold();
     if (index && (*index < 0 || *index >= v_.num_envs()))
       throw py::index_error("set_weather: env index " + std::to_string(*index) + " outside [0, " +
                             std::to_string(v_.num_envs()) + ")");
@@ -343,6 +345,7 @@ class PyVectorEnv {
   }
   py::dict weather(int index) const {
     if (index < 0 || index >= v_.num_envs()) throw py::index_error("weather: env index out of range");
+    const auto lock = hold();
     const WaypointEnv& e = v_.env(index);
     return weather_dict(e.weather(), e.simulator().world());
   }
@@ -350,6 +353,7 @@ class PyVectorEnv {
     const ResetOptions o = reset_options(options);
     py::array_t<float> obs({v_.num_envs(), v_.obs_dim()});
     float* po = obs.mutable_data();
+    const auto lock = hold();
     {
       py::gil_scoped_release release;
       v_.reset(seed, po, infos_.data(), o);
@@ -365,6 +369,7 @@ class PyVectorEnv {
     auto* pt = reinterpret_cast<std::uint8_t*>(term.mutable_data());
     auto* pu = reinterpret_cast<std::uint8_t*>(trunc.mutable_data());
     const float* pa = actions.data();
+    const auto lock = hold();
     {
       py::gil_scoped_release release;
       v_.step(pa, po, pr, pt, pu, infos_.data());
@@ -373,8 +378,19 @@ class PyVectorEnv {
   }
 
  private:
+  // One call at a time on this VectorEnv from any number of Python threads
+  // (its pool runs one parallel-for at a time; infos_ is shared): the lock is
+  // waited for without the GIL, so a thread inside step() can take it back.
+  std::unique_lock<std::mutex> hold() const {
+    std::unique_lock<std::mutex> lock(busy_, std::defer_lock);
+    py::gil_scoped_release release;
+    lock.lock();
+    return lock;
+  }
+
   VectorEnv v_;
   std::vector<EnvInfo> infos_;
+  mutable std::mutex busy_;
 };
 
 }  // namespace

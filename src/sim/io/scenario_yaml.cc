@@ -335,13 +335,7 @@ bool read_scenario(YamlMap& m, Scenario& s) {
   }
   if (m.require("duration_s", s.duration_s, Rule::positive()) && s.duration_s > kMaxDuration_s)
     m.error("duration_s", "must be <= 1e9 (about 32 years)");
-  double dt = 0.0;
-  if (m("dt_s", dt)) {
-    if (dt > 0.0 && dt <= 0.1)
-      s.dt_s = dt;
-    else
-      m.error("dt_s", "must be in (0, 0.1]");
-  }
+  m("dt_s", s.dt_s, Rule::range(1e-4, 0.1));  // as a task's physics_dt_s (a tinier step never ends)
   read_seed(m, s.seed);
   m.map("origin", [&](YamlMap& o) {
     o("lat_deg", s.origin_lat_deg, Rule::range(-90.0, 90.0));

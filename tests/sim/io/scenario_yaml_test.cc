@@ -185,8 +185,9 @@ TEST_F(ScenarioYaml, RuleViolations) {
   };
   const Case cases[] = {
       {"duration_s: 120", "duration_s: -5", "duration_s", "must be > 0"},
-      {"dt_s: 0.005", "dt_s: 0.2", "dt_s", "must be in (0, 0.1]"},
-      {"dt_s: 0.005", "dt_s: 0", "dt_s", "must be in (0, 0.1]"},
+      {"dt_s: 0.005", "dt_s: 0.2", "dt_s", "must be in [1e-04, 0.1]"},
+      {"dt_s: 0.005", "dt_s: 0", "dt_s", "must be in [1e-04, 0.1]"},
+      {"dt_s: 0.005", "dt_s: 1e-300", "dt_s", "must be in [1e-04, 0.1]"},  // would never end
       {"version: 1", "version: 2", "version", "must be 1 (the only format version)"},
       {"lat_deg: -22.9", "lat_deg: -95", "origin.lat_deg", "must be in [-90, 90]"},
       {"  shear_exponent: 0.2", "  shear_exponent: 0.7", "wind.shear_exponent", "must be in [0, 0.5]"},
