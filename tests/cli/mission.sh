@@ -70,4 +70,13 @@ expect_rc 2 "$BRISA" mission "$TMP/two.yaml" --controllers pid --no-plots --out 
 expect_rc 3 "$BRISA" mission "$TMP/two.yaml" --controllers dqn --no-plots --out "$TMP/c"
 expect_rc 3 "$BRISA" mission "$TMP/two.yaml" --controllers policy:/nonexistent.pt --no-plots --out "$TMP/c"
 expect_rc 3 "$BRISA" mission "$TMP/missing.yaml" --no-plots --out "$TMP/c"
+# A scenario it cannot sail is bad input, found before --out is made.
+printf 'version: 1\nduration_s: 10\nwind: {speed_kn: 10, from_deg: 0}\n' >"$TMP/nowp.yaml"
+expect_rc 3 "$BRISA" mission "$TMP/nowp.yaml" --controllers pid --no-plots --out "$TMP/nowp"
+expect_in "$ERR" "nowp.yaml: waypoints.points: brisa mission needs at least one waypoint"
+[ -e "$TMP/nowp" ] && fail "a refused mission made its --out"
+printf 'version: 1\nduration_s: 10\ndt_s: 0.03\nwind: {speed_kn: 10, from_deg: 0}\nwaypoints: {points: [[10, 0]]}\n' >"$TMP/dt.yaml"
+expect_rc 3 "$BRISA" mission "$TMP/dt.yaml" --controllers pid --no-plots --out "$TMP/dt"
+expect_in "$ERR" "dt_s = 0.03: must divide the control period"
+[ -e "$TMP/dt" ] && fail "a refused mission made its --out"
 finish

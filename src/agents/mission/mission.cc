@@ -9,6 +9,7 @@
 #include "rl/action.h"
 #include "rl/observation.h"
 #include "rl/reward.h"
+#include "sim/io/number_text.h"
 #include "sim/scenario_runner.h"
 #include "sim/simulator.h"
 
@@ -26,13 +27,22 @@ double wind_from_rad(const World& w) {
 
 }  // namespace
 
-MissionResult run_mission(const Scenario& sc, const BoatModel& m, const rl::TaskSpec& task, Policy& policy,
-                          const MissionOptions& o) {
+std::vector<Diagnostic> mission_problems(const Scenario& sc, const rl::TaskSpec& task) {
+  std::vector<Diagnostic> out;
   const int substeps = static_cast<int>(std::lround(task.control_period_s / sc.dt_s));
   if (substeps < 1 || std::abs(substeps * sc.dt_s - task.control_period_s) > 1e-9)
-    throw std::invalid_argument("mission: the task's control period (" + std::to_string(task.control_period_s) +
-                                " s) must be a multiple of the scenario's dt_s (" + std::to_string(sc.dt_s) + " s)");
-  if (sc.waypoints.points.empty()) throw std::invalid_argument("mission: the scenario has no waypoints");
+    out.push_back({sc.file, 0, "dt_s", format_number(sc.dt_s),
+                   "must divide the control period of " + task.id + " (" + format_number(task.control_period_s) +
+                       " s) a whole number of times, for brisa mission"});
+  if (sc.waypoints.points.empty())
+    out.push_back({sc.file, 0, "waypoints.points", "", "brisa mission needs at least one waypoint"});
+  return out;
+}
+
+MissionResult run_mission(const Scenario& sc, const BoatModel& m, const rl::TaskSpec& task, Policy& policy,
+                          const MissionOptions& o) {
+  if (const auto p = mission_problems(sc, task); !p.empty()) throw std::invalid_argument("mission: " + p.front().to_string());
+  const int substeps = static_cast<int>(std::lround(task.control_period_s / sc.dt_s));
   Simulator sim(m, make_world(sc, m.gravity), sc.dt_s);
   BoatState start = initial_state(m, sc.start, derive_seed(sc.seed, kNoiseStream));
   sim.reset(start);

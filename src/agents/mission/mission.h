@@ -13,6 +13,7 @@
 
 #include "agents/mission/point_of_sail.h"
 #include "agents/policy.h"
+#include "core/error.h"
 #include "rl/task.h"
 #include "sim/io/scenario.h"
 #include "sim/model/boat_model.h"
@@ -47,8 +48,14 @@ struct MissionOptions {
   double leg_budget_s = 600.0;  ///< per waypoint (a training episode: 300 steps x 2 s)
 };
 
+/// What keeps the scenario from being sailed with `task`'s controller: no
+/// waypoints, or a dt_s the task's control period is not a multiple of
+/// (file, key, value, rule; empty when it can run).
+std::vector<Diagnostic> mission_problems(const Scenario& s, const rl::TaskSpec& task);
+
 /// Runs `policy` (made for `task`'s observations and actions) through the
-/// scenario's waypoints. Deterministic: same inputs, same result.
+/// scenario's waypoints; std::invalid_argument when mission_problems has any.
+/// Deterministic: same inputs, same result.
 MissionResult run_mission(const Scenario& s, const BoatModel& m, const rl::TaskSpec& task, Policy& policy,
                           const MissionOptions& o = {});
 

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -132,6 +133,14 @@ int run_mission_command(const MissionArgs& a) {
         print_error("--controllers names '" + controllers[i].name + "' twice (policy files are named by their stem)");
         return kUsage;
       }
+
+  std::vector<Diagnostic> problems;  // before anything is written
+  for (const Controller& c : controllers)
+    for (const Diagnostic& d : agents::mission_problems(sc, *c.task))
+      if (std::find_if(problems.begin(), problems.end(), [&](const Diagnostic& x) { return x.key == d.key; }) ==
+          problems.end())
+        problems.push_back(d);
+  if (!problems.empty()) throw InputError(problems);
 
   const std::filesystem::path dir = output_dir_path(a.out);
   if (const std::string problem = not_a_directory_problem(dir); !problem.empty()) {

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 #include "core/units.h"
 #include "sim/io/number_text.h"
@@ -56,7 +57,14 @@ bool read_text_file(const std::string& path, std::string& text, YamlDiagnostics&
 
 bool parse_yaml(const std::string& text, YamlDiagnostics& d, YAML::Node& root) {
   try {
-    root = YAML::Load(text);
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);  // all of them, so nothing is skipped unread
+    if (docs.size() > 1) {
+      d.add(node_line(docs[1], 0), "", "",
+            "a second YAML document (after `---` or `...`): a Brisa file holds one; remove it or move it to its "
+            "own file");
+      return false;
+    }
+    root = docs.empty() ? YAML::Node() : docs.front();
     return true;
   } catch (const YAML::ParserException& e) {
     d.add(e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "", "invalid YAML: " + e.msg);

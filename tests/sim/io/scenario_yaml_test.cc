@@ -368,6 +368,15 @@ TEST_F(ScenarioYaml, MalformedYamlReportsTheParserLine) {
   EXPECT_EQ(ds[0].rule.rfind("invalid YAML: ", 0), 0u) << ds[0].rule;
 }
 
+TEST_F(ScenarioYaml, ASecondYamlDocumentIsAnError) {
+  // it used to be skipped unread, with its typos and its invalid YAML
+  const Diagnostic d = only_error(kMinimal + "---\nduration_s: -5\ntypo_key: 3\n");
+  EXPECT_EQ(d.line, line_of(kMinimal + "---\n", "---") + 1);
+  EXPECT_EQ(d.rule.rfind("a second YAML document", 0), 0u) << d.rule;
+  EXPECT_EQ(only_error(kMinimal + "...\nwhatever: [\n").rule.rfind("invalid YAML: ", 0), 0u);
+  EXPECT_EQ(parse("---\n" + kMinimal + "...\n").duration_s, 10.0);  // one document, marked
+}
+
 TEST_F(ScenarioYaml, MissingBoatFileIsAttributedToTheBoatKey) {
   const std::string text = replaced(kFullScenarioYaml, "boat: ../boats/tiny.yaml", "boat: ../boats/nothere.yaml");
   const Diagnostic d = only_error(text);
