@@ -9,6 +9,7 @@
 #include "rl/observation.h"
 #include "sim/io/boat_yaml.h"
 #include "sim/io/yaml_reader.h"
+#include "sim/weather/weather.h"
 
 namespace brisa::rl {
 
@@ -135,10 +136,12 @@ void read_weather(YamlMap& m, TaskWeather& w) {
       w.shift_std_rad.value = deg2rad(10.0), w.shift_time_constant_s.value = 120.0;
     }
     read_sampler(m, "gust_intensity", w.gust_intensity, 1.0, Rule::range(0.0, 1.0));
-    read_sampler(m, "gust_time_constant_s", w.gust_time_constant_s, 1.0, Rule::positive());
-    read_sampler(m, "gust_cell_m", w.gust_cell_m, 1.0, Rule::nonnegative());
+    read_sampler(m, "gust_time_constant_s", w.gust_time_constant_s, 1.0,
+                 Rule::range(kMinGustTimeConstant_s, kMaxGustTimeConstant_s));
+    read_sampler(m, "gust_cell_m", w.gust_cell_m, 1.0, Rule::range(0.0, kMaxGustCell_m));  // (0, 1) draws: at reset
     read_sampler(m, "shift_std_deg", w.shift_std_rad, deg, Rule::range(0.0, 90.0));
-    read_sampler(m, "shift_time_constant_s", w.shift_time_constant_s, 1.0, Rule::positive());
+    read_sampler(m, "shift_time_constant_s", w.shift_time_constant_s, 1.0,
+                 Rule::range(kMinShiftTimeConstant_s, kMaxGustTimeConstant_s));
   } else {
     for (const char* k : {"gust_intensity", "gust_time_constant_s", "gust_cell_m", "shift_std_deg",
                           "shift_time_constant_s"})

@@ -47,10 +47,14 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void check_gust_params(const GustParams& g) {
   require_range("gust_intensity", g.gust_intensity, 0.0, 1.0, false, "must be in [0, 1]");
-  require_range("gust_time_constant_s", g.gust_time_constant_s, 0.0, kInf, true, "must be finite and > 0");
-  require_range("gust_cell_m", g.gust_cell_m, 0.0, kInf, false, "must be finite and >= 0");
+  require_range("gust_time_constant_s", g.gust_time_constant_s, kMinGustTimeConstant_s, kMaxGustTimeConstant_s,
+                false, "must be in [0.1, 1e7] s");
+  if (g.gust_cell_m != 0.0)
+    require_range("gust_cell_m", g.gust_cell_m, kMinGustCell_m, kMaxGustCell_m, false,
+                  "must be 0 (the same gust everywhere) or in [1, 1e7] m");
   require_range("shift_std_deg", rad2deg(g.shift_std_rad), 0.0, 90.0, false, "must be in [0, 90]");
-  require_range("shift_time_constant_s", g.shift_time_constant_s, 0.0, kInf, true, "must be finite and > 0");
+  require_range("shift_time_constant_s", g.shift_time_constant_s, kMinShiftTimeConstant_s, kMaxGustTimeConstant_s,
+                false, "must be in [1, 1e7] s");
 }
 
 void check_wind(double speed_mps, double from_rad) {
@@ -114,7 +118,8 @@ Weather::Sample Weather::sample(double t_s, const Vec2& boat_ne) const {
   s.from = s.mean_from;
   if (w.model != WindModel::constant) {
     const Vec2 x = boat_ne - drift_;  // in the frame drifting with the mean wind
-    s.speed = std::max(0.0, s.mean_speed + sigma_u * gust_.value(t_s, x.x(), x.y()));
+    const double u = s.mean_speed + sigma_u * gust_.value(t_s, x.x(), x.y());
+    s.speed = u < 0.0 ? 0.0 : u;  // a NaN stays one (the step then flags the state)
     s.from = wrap_2pi(s.mean_from + shift_.value(t_s));
   }
   return s;

@@ -58,6 +58,12 @@ struct CurrentSpec {
   double tidal_to_rad = 0.0;         ///< flood direction (the current goes TO it at phase 0)
 };
 
+/// Bounds of the gust and shift fields' scales: their fastest modes (40.7 /
+/// tau rad/s, 1e5 / L rad/m at the 1e-5 quantile) then stay far inside
+/// fast_cos's range over a 1e9 s scenario; a gust cell of 0 is no cell.
+inline constexpr double kMinGustTimeConstant_s = 0.1, kMinShiftTimeConstant_s = 1.0;
+inline constexpr double kMaxGustTimeConstant_s = 1e7, kMinGustCell_m = 1.0, kMaxGustCell_m = 1e7;
+
 /// The rules of the scenario and task files, for values given at run time:
 /// throw std::invalid_argument("weather: key = value: rule").
 void check_gust_params(const GustParams& g);

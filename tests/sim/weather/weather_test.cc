@@ -371,6 +371,45 @@ TEST(Weather, RunTimeValuesFollowTheFilesRulesAndNameTheKey) {
   EXPECT_THROW(check_wind(NAN, 0.0), std::invalid_argument);
   EXPECT_THROW(check_current(0.1, INFINITY), std::invalid_argument);
   EXPECT_NO_THROW(check_gust_params(GustParams{}));
+  // scales so small that the fields' phases leave fast_cos's range (the wind went NaN, or 0)
+  const auto rule_of = [](GustParams p) {
+    try {
+      check_gust_params(p);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  g = GustParams{};
+  g.gust_time_constant_s = 1e-300;
+  EXPECT_EQ(rule_of(g), "weather: gust_time_constant_s = 1e-300: must be in [0.1, 1e7] s");
+  g = GustParams{};
+  g.gust_cell_m = 1e-300;
+  EXPECT_EQ(rule_of(g), "weather: gust_cell_m = 1e-300: must be 0 (the same gust everywhere) or in [1, 1e7] m");
+  g.gust_cell_m = 1.0;
+  EXPECT_EQ(rule_of(g), "accepted");
+  g = GustParams{};
+  g.shift_time_constant_s = 0.5;
+  EXPECT_EQ(rule_of(g), "weather: shift_time_constant_s = 0.5: must be in [1, 1e7] s");
+}
+
+TEST(Weather, TheSmallestGustScalesGiveAFiniteWindOverAMillionSeconds) {
+  WeatherSpec s = gusty(10.0, 0.0);
+  s.wind.gusts.gust_time_constant_s = kMinGustTimeConstant_s;
+  s.wind.gusts.gust_cell_m = kMinGustCell_m;
+  s.wind.gusts.shift_time_constant_s = kMinShiftTimeConstant_s;
+  Weather w(s, 3);
+  World world;
+  w.start(0.0, Vec2(3000.0, -2000.0), world);
+  double lo = 1e9, hi = -1e9;
+  for (double t = 0.0; t < 1e6; t += 997.0) {
+    w.advance(t, Vec2(3000.0, -2000.0), world);
+    const double v = world.wind.velocity_ref_n.norm();
+    ASSERT_TRUE(std::isfinite(v)) << t;
+    lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  EXPECT_LT(lo, 9.0);  // still gusting, around the mean
+  EXPECT_GT(hi, 11.0);
 }
 
 TEST(Weather, InvalidSpecsThrow) {
