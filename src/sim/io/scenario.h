@@ -96,6 +96,16 @@ struct ScenarioOutput {
 inline constexpr double kMaxWindSpeed_mps = 100.0;
 inline constexpr double kMaxFetch_km = 1e5;
 
+/// Bounds of the other physical inputs, past any sea a boat sails in (the
+/// largest significant height recorded is about 20 m, the fastest tidal
+/// streams about 8 m/s): beyond them the first step diverged.
+inline constexpr double kMaxWaveHeight_m = 30.0;
+inline constexpr double kMinPeakPeriod_s = 0.5, kMaxPeakPeriod_s = 30.0;
+inline constexpr double kMaxCurrentSpeed_mps = 10.0;
+inline constexpr double kMinReferenceHeight_m = 0.1, kMaxReferenceHeight_m = 1000.0;
+inline constexpr double kMaxStartSurge_mps = 20.0;
+inline constexpr double kMaxStartCoordinate_m = 1e9;
+
 /// The longest duration_s a scenario (or brisa sim --duration) may ask for [s].
 inline constexpr double kMaxDuration_s = 1e9;
 

@@ -2,6 +2,7 @@
 // converted to the SI fields of Scenario; every problem collected, then
 // thrown together in one InputError.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <initializer_list>
 
@@ -52,10 +53,11 @@ void read_seed(YamlMap& m, std::uint64_t& seed) {
 }
 
 void read_start(YamlMap& m, StartPose& s) {
-  m("north_m", s.north_m);
-  m("east_m", s.east_m);
+  m("north_m", s.north_m, Rule::range(-kMaxStartCoordinate_m, kMaxStartCoordinate_m));
+  m("east_m", s.east_m, Rule::range(-kMaxStartCoordinate_m, kMaxStartCoordinate_m));
   read_deg(m, "heading_deg", s.heading_rad);
-  m("surge_mps", s.surge_mps);
+  if (std::abs(s.heading_rad) >= kTwoPi) s.heading_rad = wrap_2pi(s.heading_rad);  // any finite angle; 1e100 deg too
+  m("surge_mps", s.surge_mps, Rule::range(-kMaxStartSurge_mps, kMaxStartSurge_mps));
 }
 
 void read_gusts(YamlMap& m, GustParams& g) {
@@ -98,7 +100,7 @@ void read_wind(YamlMap& m, ScenarioWind& w, const std::string& scenario_file) {
   const int model = read_choice(m, "model", models, 0);
   if (model < 0) return m.skip_rest();
   w.model = static_cast<WindModel>(model);
-  m("reference_height_m", w.reference_height_m, Rule::positive());
+  m("reference_height_m", w.reference_height_m, Rule::range(kMinReferenceHeight_m, kMaxReferenceHeight_m));
   m("shear_exponent", w.shear_exponent, Rule::range(0.0, 0.5));
   if (w.model == WindModel::constant || w.model == WindModel::gusty) {
     if (const auto v = read_speed(m, true)) w.speed_mps = *v;
@@ -140,8 +142,8 @@ void read_waves(YamlMap& m, ScenarioWaves& w) {
   } else {
     for (const char* k : {"fetch_km", "response_time_s"})
       if (m.take(k)) m.error(k, "used only with waves.from_wind: true");
-    m.require("significant_height_m", p.significant_height_m, Rule::nonnegative());
-    m.require("peak_period_s", p.peak_period_s, Rule::positive());
+    m.require("significant_height_m", p.significant_height_m, Rule::range(0.0, kMaxWaveHeight_m));
+    m.require("peak_period_s", p.peak_period_s, Rule::range(kMinPeakPeriod_s, kMaxPeakPeriod_s));
     m.require("from_deg", p.from_deg);
     const int spectrum = read_choice(m, "spectrum", {"jonswap", "pierson_moskowitz"}, 0);
     if (spectrum >= 0) p.spectrum = spectrum == 0 ? WaveSpectrum::jonswap : WaveSpectrum::pierson_moskowitz;
@@ -153,10 +155,10 @@ void read_waves(YamlMap& m, ScenarioWaves& w) {
 }
 
 void read_current(YamlMap& m, ScenarioCurrent& c) {
-  m("speed_mps", c.speed_mps, Rule::nonnegative());
+  m("speed_mps", c.speed_mps, Rule::range(0.0, kMaxCurrentSpeed_mps));
   read_deg(m, "to_deg", c.to_rad);
   m.map("tidal", [&](YamlMap& t) {
-    t.require("amplitude_mps", c.tidal_amplitude_mps, Rule::nonnegative());
+    t.require("amplitude_mps", c.tidal_amplitude_mps, Rule::range(0.0, kMaxCurrentSpeed_mps));
     double hours = 0.0;
     if (t.has("period_h") && t.has("period_s")) t.problem("give only one of period_h, period_s");
     if (t("period_h", hours, Rule::positive())) c.tidal_period_s = 3600.0 * hours;
@@ -313,7 +315,7 @@ void read_event(YamlMap& m, std::vector<WeatherEvent>& events) {
   m.map("current", [&](YamlMap& c) {
     if (!c.has("speed_mps") && !c.has("to_deg")) c.problem("an event's current needs speed_mps and/or to_deg");
     double v = 0.0, rad = 0.0;
-    if (c("speed_mps", v, Rule::nonnegative())) e.current_speed_mps = v;
+    if (c("speed_mps", v, Rule::range(0.0, kMaxCurrentSpeed_mps))) e.current_speed_mps = v;
     if (read_deg(c, "to_deg", rad)) e.current_to_rad = rad;
   });
   if (!m.has("wind") && !m.has("current")) m.problem("an event needs wind and/or current");

@@ -191,15 +191,23 @@ TEST_F(ScenarioYaml, RuleViolations) {
       {"version: 1", "version: 2", "version", "must be 1 (the only format version)"},
       {"lat_deg: -22.9", "lat_deg: -95", "origin.lat_deg", "must be in [-90, 90]"},
       {"  shear_exponent: 0.2", "  shear_exponent: 0.7", "wind.shear_exponent", "must be in [0, 0.5]"},
-      {"  reference_height_m: 2", "  reference_height_m: 0", "wind.reference_height_m", "must be > 0"},
+      {"  reference_height_m: 2", "  reference_height_m: 0", "wind.reference_height_m", "must be in [0.1, 1000]"},
+      {"  reference_height_m: 2", "  reference_height_m: 1e-300", "wind.reference_height_m", "must be in [0.1, 1000]"},
       {"  speed_kn: 12", "  speed_kn: -3", "wind.speed_kn", "must be >= 0"},
       {"  components: 16", "  components: 65", "waves.components", "must be in [1, 64]"},
       {"  spread_deg: 20", "  spread_deg: 91", "waves.spread_deg", "must be in [0, 90]"},
-      {"  peak_period_s: 3.0", "  peak_period_s: 0", "waves.peak_period_s", "must be > 0"},
+      {"  peak_period_s: 3.0", "  peak_period_s: 0", "waves.peak_period_s", "must be in [0.5, 30]"},
+      {"  peak_period_s: 3.0", "  peak_period_s: 1e-300", "waves.peak_period_s", "must be in [0.5, 30]"},
       {"  significant_height_m: 0.3", "  significant_height_m: -0.1", "waves.significant_height_m",
-       "must be >= 0"},
+       "must be in [0, 30]"},
+      {"  significant_height_m: 0.3", "  significant_height_m: 1e300", "waves.significant_height_m",
+       "must be in [0, 30]"},
       {"  steepness: 0.4", "  steepness: 1.5", "waves.steepness", "must be in [0, 1]"},
-      {"  speed_mps: 0.2", "  speed_mps: -0.2", "current.speed_mps", "must be >= 0"},
+      {"  speed_mps: 0.2", "  speed_mps: -0.2", "current.speed_mps", "must be in [0, 10]"},
+      {"  speed_mps: 0.2", "  speed_mps: 1e300", "current.speed_mps", "must be in [0, 10]"},
+      {"current: {speed_mps: 0.5}", "current: {speed_mps: 11}", "events[0].current.speed_mps", "must be in [0, 10]"},
+      {"  surge_mps: 0.5", "  surge_mps: 1e10", "start.surge_mps", "must be in [-20, 20]"},
+      {"  north_m: 1", "  north_m: 1e300", "start.north_m", "must be in [-1e+09, 1e+09]"},
       {"  tolerance_m: 4", "  tolerance_m: 0", "waypoints.tolerance_m", "must be > 0"},
       {"  leg_budget_s: 300", "  leg_budget_s: -1", "waypoints.leg_budget_s", "must be >= 0"},
       {"rudder_deg: -20", "rudder_deg: -70", "controller.commands[1].rudder_deg", "must be in [-60, 60]"},
@@ -537,6 +545,16 @@ TEST_F(ScenarioYaml, LoadResolvesTheBoatRelativeToTheScenarioFile) {
   const auto ds = test::diagnostics_of([&] { load_scenario((dir_.path() / "nope.yaml").string()); });
   ASSERT_EQ(ds.size(), 1u);
   EXPECT_EQ(ds[0].rule, "file not found");
+}
+
+TEST_F(ScenarioYaml, AStartHeadingOfATurnOrMoreIsTakenModulo360) {
+  // 1e100 deg passed check and the run went NaN (its sine out of fast_sincos's range)
+  const double h = parse(kMinimal + "start: {heading_deg: 1e100}\n").start.heading_rad;
+  EXPECT_GE(h, 0.0);
+  EXPECT_LT(h, kTwoPi);
+  EXPECT_NEAR(parse(kMinimal + "start: {heading_deg: 450}\n").start.heading_rad, kPi / 2, 1e-12);
+  EXPECT_EQ(parse(kMinimal + "start: {heading_deg: 270}\n").start.heading_rad, deg2rad(270.0));  // as given
+  EXPECT_EQ(parse(kMinimal + "start: {heading_deg: -90}\n").start.heading_rad, deg2rad(-90.0));
 }
 
 TEST_F(ScenarioYaml, EmptySectionsAndEmptyObstacleListAreAccepted) {
