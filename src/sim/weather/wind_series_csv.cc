@@ -19,6 +19,10 @@ namespace brisa {
 
 namespace {
 
+// A recorded speed is at most a scenario's mean wind (100 m/s, about 194 kn:
+// sim/io/scenario.h), a time within 1e10 s of the record's zero.
+constexpr double kMaxRecordSpeed_mps = 100.0, kMaxRecordSpeed_kn = 194.0, kMaxRecordTime_s = 1e10;
+
 struct Row {
   int line = 0;  // 1-based line in the file
   std::vector<std::string> cells;
@@ -103,8 +107,8 @@ class Parser {
   void add(int line, std::string key, std::string value, std::string rule) {
     errors_.push_back({file_, line, std::move(key), std::move(value), std::move(rule)});
   }
-  // The number in cell `col`, checked >= lo (and <= hi); false with a diagnostic.
-  bool number(const Row& r, int col, const std::string& key, double& out, double lo, double hi = 1e300);
+  // The number in cell `col`, checked in [lo, hi]; false with a diagnostic.
+  bool number(const Row& r, int col, const std::string& key, double& out, double lo, double hi);
   std::map<std::string, int> columns(const Row& header);
   bool same_width(const Row& r, const Row& header);
 
@@ -121,7 +125,7 @@ bool Parser::number(const Row& r, int col, const std::string& key, double& out, 
     return false;
   }
   if (out < lo || out > hi) {
-    add(r.line, key, s, hi < 1e300 ? "must be in [0, 360]" : "must be >= 0");
+    add(r.line, key, s, "must be in [" + format_number(lo) + ", " + format_number(hi) + "]");
     return false;
   }
   return true;
@@ -181,11 +185,11 @@ void Parser::parse_brisa(const std::vector<Row>& rows) {
     const Row& r = rows[k];
     if (!same_width(r, header)) continue;
     double t = 0.0, from_deg = 0.0, speed = 0.0, gust = -1.0;
-    bool ok = number(r, c_t, "time_s", t, -1e300);
+    bool ok = number(r, c_t, "time_s", t, -kMaxRecordTime_s, kMaxRecordTime_s);
     ok = number(r, c_from, "from_deg", from_deg, 0.0, 360.0) && ok;
-    ok = number(r, c_speed, speed_key, speed, 0.0) && ok;
+    ok = number(r, c_speed, speed_key, speed, 0.0, speed_kn ? kMaxRecordSpeed_kn : kMaxRecordSpeed_mps) && ok;
     if (c_gust >= 0 && !r.cells[c_gust].empty())  // empty = not reported
-      ok = number(r, c_gust, header.cells[c_gust], gust, 0.0) && ok;
+      ok = number(r, c_gust, header.cells[c_gust], gust, 0.0, gust_kn ? kMaxRecordSpeed_kn : kMaxRecordSpeed_mps) && ok;
     if (!ok) continue;
     if (!records_.empty() && t <= records_.back().t_s) {
       add(r.line, "time_s", r.cells[c_t],
@@ -233,8 +237,8 @@ void Parser::parse_metar(const std::vector<Row>& rows) {
     if (missing(drct) || drct == "VRB" || missing(sknt)) continue;  // no usable wind
     double from_deg = 0.0, speed_kn = 0.0, gust_kn = -1.0;
     bool ok = number(r, c_drct, "drct", from_deg, 0.0, 360.0);
-    ok = number(r, c_sknt, "sknt", speed_kn, 0.0) && ok;
-    if (c_gust >= 0 && !missing(r.cells[c_gust])) ok = number(r, c_gust, "gust", gust_kn, 0.0) && ok;
+    ok = number(r, c_sknt, "sknt", speed_kn, 0.0, kMaxRecordSpeed_kn) && ok;
+    if (c_gust >= 0 && !missing(r.cells[c_gust])) ok = number(r, c_gust, "gust", gust_kn, 0.0, kMaxRecordSpeed_kn) && ok;
     if (!ok) continue;
     if (!records_.empty() && t <= prev) {
       if (t == prev) continue;  // a second report at the same minute: keep the first

@@ -73,14 +73,20 @@ TEST(WindCsv, ValueErrorsCarryFileLineColumnAndValue) {
       "120,10,5,\n"      // 5 ok
       "100,10,5,\n"      // 6 earlier than line 5
       "180,400,5,x\n"    // 7
-      "240,10\n");       // 8
+      "240,10\n"         // 8
+      "1e308,10,5,\n"    // 9 past 1e10 s (its rule was ">= 0")
+      "300,10,2e300,\n"  // 10 past any wind (the run diverged)
+      "360,10,5,195\n"); // 11 a gust past 194 kn too
   EXPECT_TRUE(has(ds, 3, "from_deg", "finite number"));
-  EXPECT_TRUE(has(ds, 4, "speed_kn", ">= 0"));
+  EXPECT_TRUE(has(ds, 4, "speed_kn", "must be in [0, 194]"));
   EXPECT_TRUE(has(ds, 6, "time_s", "previous time_s (line 5)"));
-  EXPECT_TRUE(has(ds, 7, "from_deg", "[0, 360]"));
+  EXPECT_TRUE(has(ds, 7, "from_deg", "must be in [0, 360]"));
   EXPECT_TRUE(has(ds, 7, "gust_kn", "finite number"));
   EXPECT_TRUE(has(ds, 8, "", "cells"));
-  EXPECT_EQ(ds.size(), 6u);
+  EXPECT_TRUE(has(ds, 9, "time_s", "must be in [-1e+10, 1e+10]"));
+  EXPECT_TRUE(has(ds, 10, "speed_kn", "must be in [0, 194]"));
+  EXPECT_TRUE(has(ds, 11, "gust_kn", "must be in [0, 194]"));
+  EXPECT_EQ(ds.size(), 9u);
   EXPECT_EQ(ds[0].value, "abc");
   EXPECT_EQ(ds[0].to_string(), "w.csv:3: from_deg = abc: must be a finite number");
 }
@@ -147,7 +153,7 @@ TEST(WindCsvMetar, Errors) {
   EXPECT_TRUE(has(ds, 3, "valid", "YYYY-MM-DD HH:MM"));
   EXPECT_TRUE(has(ds, 4, "valid", "previous kept row (line 2)"));
   EXPECT_TRUE(has(ds, 5, "drct", "finite number"));
-  EXPECT_TRUE(has(ds, 6, "gust", ">= 0"));
+  EXPECT_TRUE(has(ds, 6, "gust", "must be in [0, 194]"));
   EXPECT_TRUE(has(ds, 7, "station", "one station"));
   EXPECT_TRUE(has(errors_of("station,valid,drct\n"), 1, "sknt", "missing column"));
   EXPECT_TRUE(has(errors_of("station,valid,drct,sknt\nSBRJ,2023-01-05 12:00,VRB,2\nSBRJ,2023-01-05 13:00,M,M\n"), 3, "",
