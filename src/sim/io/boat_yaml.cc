@@ -99,7 +99,9 @@ BoatModel load_boat(const std::string& path) {
 
 std::string brisa_data_dir() {
   const char* env = std::getenv("BRISA_DATA_DIR");
-  return env && *env ? env : BRISA_DATA_DIR;
+  std::string dir = env && *env ? env : BRISA_DATA_DIR;
+  while (dir.size() > 1 && dir.back() == '/') dir.pop_back();  // ".../data/" is ".../data" (its parent is the repo)
+  return dir;
 }
 
 bool is_boat_name(const std::string& boat) {

@@ -66,12 +66,15 @@ struct ShapeReach {
 struct MotionProblem {
   std::string operator()(const Fixed&) const { return {}; }
   std::string operator()(const ConstantVelocity& c) const {
-    return finite(c.velocity_mps) ? std::string() : "motion: velocity_mps is not finite";
+    if (!finite(c.velocity_mps)) return "motion: velocity_mps is not finite";
+    if (c.velocity_mps.norm() > kMaxObstacleSpeed_mps)
+      return "motion: velocity " + number(c.velocity_mps.norm()) + " m/s: must be at most 100 m/s";
+    return {};
   }
   std::string operator()(const WaypointPath& w) const {
     if (w.points.size() < 2) return "motion: path needs >= 2 points";
-    if (!(std::isfinite(w.speed_mps) && w.speed_mps > 0.0))
-      return "motion: speed_mps = " + number(w.speed_mps) + ": must be finite and > 0";
+    if (!(std::isfinite(w.speed_mps) && w.speed_mps > 0.0 && w.speed_mps <= kMaxObstacleSpeed_mps))
+      return "motion: speed_mps = " + number(w.speed_mps) + ": must be in (0, 100]";
     for (std::size_t i = 0; i < w.points.size(); ++i) {
       if (!finite(w.points[i])) return "motion: path point " + std::to_string(i) + " is not finite";
       if (i > 0 && w.points[i] == w.points[i - 1])

@@ -65,6 +65,10 @@ struct Obstacle {
   std::string name;       ///< for reports (e.g. "buoy_3"); may be empty
 };
 
+/// The fastest an obstacle may move [m/s] (about 200 kn, past any vessel):
+/// the contact check's sub-steps then always cover its travel in a step.
+inline constexpr double kMaxObstacleSpeed_mps = 100.0;
+
 /// How far north or east an obstacle's shape or path may reach from the world
 /// origin [m] (far beyond any harbour; keeps the spatial grid's extent finite).
 inline constexpr double kMaxWorldCoordinate_m = 1e9;

@@ -6,6 +6,7 @@
 
 #include "core/rng.h"
 #include "core/units.h"
+#include "sim/io/boat_yaml.h"
 #include "sim/io/io_test_util.h"
 #include "sim/io/scenario.h"
 #include "sim/io/scenario_fixture.h"
@@ -447,6 +448,15 @@ TEST_F(ScenarioYaml, TimeseriesWindLoadsItsRecordRelativeToTheScenario) {
   const Diagnostic event = only_error(kMinimal + "wind: {model: timeseries, file: w.csv}\n"
                                                  "events: [{t_s: 5, wind: {speed_kn: 3}}]\n");
   EXPECT_EQ(event.key, "events");
+  // not beside the scenario: relative to the repository, the data directory's parent,
+  // also when BRISA_DATA_DIR ends in a slash
+  const std::string data_name = dir_.path().filename().string();
+  dir_.write("wind/r.csv", "time_s,from_deg,speed_kn\n0,90,8\n60,95,9\n");
+  const std::string repo_relative = kMinimal + "wind: {model: timeseries, file: " + data_name + "/wind/r.csv}\n";
+  EXPECT_EQ(parse(repo_relative).wind.series->records.size(), 2u);
+  test::EnvGuard slash("BRISA_DATA_DIR", dir_.path().string() + "/");
+  EXPECT_EQ(brisa_data_dir(), dir_.path().string());
+  EXPECT_EQ(parse(repo_relative).wind.series->records.size(), 2u);
 }
 
 TEST_F(ScenarioYaml, GuanabaraPresetKeys) {

@@ -31,6 +31,15 @@ TEST(ObstacleProblem, RejectsBadShapesPosesAndPaths) {
   EXPECT_NE(obstacle_problem(o), "");
   o.motion = WaypointPath{{{0, 0}, {1, 0}}, 0.0, false};
   EXPECT_NE(obstacle_problem(o), "");
+  // at most 100 m/s: a buoy at 1e7 m/s passed through the hull between the contact checks
+  o.motion = WaypointPath{{{0, 0}, {1, 0}}, kMaxObstacleSpeed_mps, false};
+  EXPECT_EQ(obstacle_problem(o), "");
+  o.motion = WaypointPath{{{0, 0}, {1, 0}}, 150.0, false};
+  EXPECT_EQ(obstacle_problem(o), "motion: speed_mps = 150: must be in (0, 100]");
+  o.motion = ConstantVelocity{Vec2(60.0, -80.0)};  // 100 m/s
+  EXPECT_EQ(obstacle_problem(o), "");
+  o.motion = ConstantVelocity{Vec2(-1e7, 0.0)};
+  EXPECT_EQ(obstacle_problem(o), "motion: velocity 1e+07 m/s: must be at most 100 m/s");
 }
 
 // Obstacles reach at most kMaxWorldCoordinate_m north or east (two buoys at
