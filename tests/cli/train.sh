@@ -148,6 +148,13 @@ expect_rc 2 "$BRISA" train --env Pendulum-v1 --algo sac --config ppo_paper --out
 expect_rc 3 "$BRISA" train --env NoSuch-v0 --algo ppo --out "$TMP/x"
 expect_rc 3 "$BRISA" train --env CartPole-v1 --config no_such_preset --out "$TMP/x"
 expect_rc 3 "$BRISA" train --resume "$TMP/nothing_here"
+# A seed is 0 .. 2^64-1 (-1 used to wrap to 2^64-1); a run.json of the wrong types or ranges is bad input.
+expect_rc 2 "$BRISA" train --env CartPole-v1 --algo ppo --seed -1 --steps 1 --out "$TMP/x"
+expect_rc 2 "$BRISA" train --env CartPole-v1 --algo ppo --seed 18446744073709551616 --steps 1 --out "$TMP/x"
+mkdir -p "$TMP/badrun" && echo '{"env": "CartPole-v1", "algo": "ppo", "steps": "abc", "seed": -3}' >"$TMP/badrun/run.json"
+expect_rc 3 "$BRISA" train --resume "$TMP/badrun"
+expect_in "$ERR" 'run.json: steps = "abc": must be a positive integer'
+expect_in "$ERR" 'run.json: seed = -3: must be an integer in 0 .. 18446744073709551615'
 # a bad env id or override writes nothing; --out naming a file is a usage error
 expect_rc 3 "$BRISA" train --env NoSuch-v0 --algo ppo --steps 256 --out "$TMP/none1"
 expect_rc 3 "$BRISA" train --env Eboat62-v0 --algo ppo --steps 256 --overrides '{physics_dt_s: -1}' --out "$TMP/none2"

@@ -9,7 +9,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #include "agents/common/train_env.h"
 #include "agents/io/agent_yaml.h"
@@ -42,16 +45,33 @@ void merge_run_file(TrainArgs& a, const CLI::App& cmd) {
   if (!f) throw InputError({{path, 0, "", "", "missing: --resume needs a directory written by brisa train"}});
   const Json r = Json::parse(f, nullptr, false);
   if (r.is_discarded()) throw InputError({{path, 0, "", "", "not valid JSON"}});
-  auto take = [&](const char* opt, const char* key, auto& field) {
-    if (cmd.count(opt) == 0 && r.contains(key)) field = r[key].get<std::decay_t<decltype(field)>>();
+  if (!r.is_object()) throw InputError({{path, 0, "", "", "must be a JSON object (as brisa train writes it)"}});
+  std::vector<Diagnostic> problems;
+  // a value of the option's type and range, as the option itself would take it
+  auto take = [&](const char* opt, const char* key, auto& field, std::int64_t min = 1) {
+    using T = std::decay_t<decltype(field)>;
+    if (cmd.count(opt) != 0 || !r.contains(key)) return;
+    const Json& v = r[key];
+    if constexpr (std::is_same_v<T, std::string>) {
+      if (v.is_string()) return void(field = v.get<std::string>());
+      problems.push_back({path, 0, key, v.dump(), "must be a string"});
+    } else if constexpr (std::is_same_v<T, std::uint64_t>) {
+      if (v.is_number_unsigned()) return void(field = v.get<T>());
+      problems.push_back({path, 0, key, v.dump(), "must be an integer in 0 .. 18446744073709551615"});
+    } else {
+      if (v.is_number_integer() && v.get<std::int64_t>() >= min && v.get<std::int64_t>() <= std::numeric_limits<T>::max())
+        return void(field = v.get<T>());
+      problems.push_back({path, 0, key, v.dump(), min > 0 ? "must be a positive integer" : "must be an integer >= 0"});
+    }
   };
   take("--env", "env", a.env);
   take("--algo", "algo", a.algo);
   take("--config", "config", a.config);
   take("--steps", "steps", a.steps);
   take("--seed", "seed", a.seed);
-  take("--num-envs", "num_envs", a.num_envs);
+  take("--num-envs", "num_envs", a.num_envs, 0);  // 0: the config's
   take("--overrides", "overrides", a.overrides);
+  if (!problems.empty()) throw InputError(problems);
 }
 
 // Appends this invocation to run.json's "resumes" (its command and --steps);
@@ -189,7 +209,9 @@ Action add_train_command(CLI::App& app) {
   cmd->add_option("--env", a->env, "Task id (data/tasks) or CartPole-v1 / Pendulum-v1");
   cmd->add_option("--algo", a->algo, "ppo or sac")->check(CLI::IsMember({"ppo", "sac"}));
   cmd->add_option("--steps", a->steps, "Env steps to train for (total, also when resuming)")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", a->seed, "Seed of the envs, the weights and the sampling");
+  cmd->add_option("--seed", a->seed, "Seed of the envs, the weights and the sampling (0 .. 2^64-1)")
+      ->check(seed_in_range())
+      ->type_name("N");
   cmd->add_option("--num-envs", a->num_envs, "Parallel envs (default: the config's, else 1)")->check(CLI::PositiveNumber);
   cmd->add_option("--threads", a->threads, "Env threads (default: min(num envs, cores))")->check(CLI::PositiveNumber);
   cmd->add_option("--config", a->config, "Agent preset: a file or a name in data/agents (e.g. ppo_paper)");
