@@ -208,12 +208,14 @@ Action add_train_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("train", "Train a PPO or SAC policy on a task (or CartPole-v1 / Pendulum-v1)");
   cmd->add_option("--env", a->env, "Task id (data/tasks) or CartPole-v1 / Pendulum-v1");
   cmd->add_option("--algo", a->algo, "ppo or sac")->check(CLI::IsMember({"ppo", "sac"}));
-  cmd->add_option("--steps", a->steps, "Env steps to train for (total, also when resuming)")->check(CLI::PositiveNumber);
+  cmd->add_option("--steps", a->steps, "Env steps to train for (total, also when resuming)")
+      ->check(CLI::Range(1L, 1000000000000L));
   cmd->add_option("--seed", a->seed, "Seed of the envs, the weights and the sampling (0 .. 2^64-1)")
       ->check(seed_in_range())
       ->type_name("N");
-  cmd->add_option("--num-envs", a->num_envs, "Parallel envs (default: the config's, else 1)")->check(CLI::PositiveNumber);
-  cmd->add_option("--threads", a->threads, "Env threads (default: min(num envs, cores))")->check(CLI::PositiveNumber);
+  cmd->add_option("--num-envs", a->num_envs, "Parallel envs (default: the config's, else 1)")
+      ->check(CLI::Range(1, 4096));
+  cmd->add_option("--threads", a->threads, "Env threads (default: min(num envs, cores))")->check(CLI::Range(1, 1024));
   cmd->add_option("--config", a->config, "Agent preset: a file or a name in data/agents (e.g. ppo_paper)");
   cmd->add_option("--overrides", a->overrides, "Task-file overrides (YAML/JSON map)");
   cmd->add_option("--out", a->out, "Output directory (default out/train/ENV_ALGO)");

@@ -3,7 +3,9 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
+#include <string>
 
 namespace brisa {
 
@@ -41,7 +43,12 @@ NumberText parse_double(std::string_view text, double& out) {
   double v = 0.0;
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ptr != s.data() + s.size()) return NumberText::not_a_number;
-  if (ec == std::errc::result_out_of_range) return NumberText::not_finite;
+  if (ec == std::errc::result_out_of_range) {  // past the doubles: overflow is not finite, underflow is ~0
+    const double r = std::strtod(std::string(s).c_str(), nullptr);
+    if (!std::isfinite(r)) return NumberText::not_finite;
+    out = r;
+    return NumberText::ok;
+  }
   if (ec != std::errc()) return NumberText::not_a_number;
   if (!std::isfinite(v)) return NumberText::not_finite;  // "inf", "nan"
   out = v;

@@ -25,6 +25,15 @@ TEST(YamlNumberText, ParsesDecimalAndScientificOnly) {
   EXPECT_EQ(parse_double(".nan", x), NumberText::not_finite);
   EXPECT_EQ(parse_double("nan", x), NumberText::not_finite);
   EXPECT_EQ(parse_double("1e999", x), NumberText::not_finite);
+  EXPECT_EQ(parse_double("-1e999", x), NumberText::not_finite);
+  // below the smallest double: about 0, not "not finite" (as it was reported)
+  EXPECT_EQ(parse_double("1e-400", x), NumberText::ok);
+  EXPECT_EQ(x, 0.0);
+  EXPECT_EQ(parse_double("-1e-400", x), NumberText::ok);
+  EXPECT_EQ(x, 0.0);
+  EXPECT_TRUE(std::signbit(x));
+  EXPECT_EQ(parse_double("3e-320", x), NumberText::ok);  // a subnormal
+  EXPECT_GT(x, 0.0);
 }
 
 TEST(YamlNumberText, ParsesIntegers) {
