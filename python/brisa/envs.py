@@ -46,6 +46,15 @@ else:
     _VectorBase = _GymnasiumFallback
 
 
+def _own_episode_key() -> bool:
+    """Whether Brisa itself puts RecordEpisodeStatistics' `episode` into
+    infos: only without Gymnasium. With it, that key is the wrapper's
+    (gymnasium.wrappers.RecordEpisodeStatistics and its vector form refuse
+    an info that already holds it); `episode_return` / `episode_length`
+    are there either way."""
+    return not HAVE_GYMNASIUM
+
+
 def _overrides_text(overrides: dict) -> str:
     return json.dumps(overrides) if overrides else ""
 
@@ -108,6 +117,11 @@ class Env(_EnvBase):
     def step(self, action):
         a = _check_action(action, self.action_space.shape)
         obs, reward, terminated, truncated, info = self._core.step(a)
+        episode = info.get("episode")
+        if episode is not None:
+            info["episode_return"], info["episode_length"] = episode["r"], episode["l"]
+            if not _own_episode_key():
+                del info["episode"]
         return obs, float(reward), bool(terminated), bool(truncated), info
 
     def set_weather(self, **change):
@@ -175,16 +189,21 @@ class VectorEnv(_VectorBase):
     @staticmethod
     def _infos(raw: dict) -> dict:
         """Gymnasium vector infos: a value array per key and its `_key` mask;
-        `episode` {r, l} (RecordEpisodeStatistics' layout) where an episode ended."""
+        `episode_return`, `episode_length` masked where an episode ended, and
+        (without Gymnasium, see _own_episode_key) `episode` {r, l} as
+        RecordEpisodeStatistics lays it out."""
         end = raw.pop("episode_end")
-        ret = raw.pop("episode_return")
-        length = raw.pop("episode_length")
+        ret = np.where(end, raw.pop("episode_return"), 0.0)
+        length = np.where(end, raw.pop("episode_length"), 0)
         infos = {}
         for key, value in raw.items():
             infos[key] = value
             infos["_" + key] = np.ones_like(end)  # one array per key: a caller may write into it
-        infos["episode"] = {"r": np.where(end, ret, 0.0), "l": np.where(end, length, 0), "_r": end, "_l": end}
-        infos["_episode"] = end
+        infos["episode_return"], infos["_episode_return"] = ret, end.copy()
+        infos["episode_length"], infos["_episode_length"] = length, end.copy()
+        if _own_episode_key():
+            infos["episode"] = {"r": ret.copy(), "l": length.copy(), "_r": end.copy(), "_l": end.copy()}
+            infos["_episode"] = end
         return infos
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):

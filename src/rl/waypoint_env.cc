@@ -76,8 +76,9 @@ static std::string reset_options_problem(const ResetOptions& o) {
 
 void WaypointEnv::reset(std::optional<std::uint64_t> seed, const ResetOptions& o, float* obs,
                         EnvInfo& info) {
-  running_ = false;  // until the reset is complete
+  // bad options change nothing (a running episode goes on); past them, not running until the reset is complete
   if (const std::string p = reset_options_problem(o); !p.empty()) throw std::invalid_argument(p);
+  running_ = false;
   if (seed) {
     rng_.reseed(*seed);
     seeded_ = true;

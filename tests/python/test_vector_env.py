@@ -168,3 +168,29 @@ def test_one_vector_env_from_two_python_threads():
     for t in threads:
         t.join()
     assert errors == []
+
+
+def test_episode_statistics_and_gymnasiums_wrapper(monkeypatch):
+    # without Gymnasium Brisa fills RecordEpisodeStatistics' `episode` itself;
+    # with it, the key is left to the wrapper, which refuses an info holding it
+    from brisa import envs
+    assert envs._own_episode_key() == (not envs.HAVE_GYMNASIUM)
+    for have_gymnasium in (False, True):
+        monkeypatch.setattr(envs, "_own_episode_key", lambda: not have_gymnasium)
+        v = brisa.make_vec("Eboat63-v0", 2, num_threads=1, max_episode_steps=2)
+        v.reset(seed=0)
+        a = np.zeros((2, 3), np.float32)
+        _, _, _, _, infos = v.step(a)
+        assert not infos["_episode_return"].any()
+        _, rewards, _, truncated, infos = v.step(a)
+        assert truncated.all() and infos["_episode_return"].all()
+        assert (infos["episode_length"] == 2).all()
+        assert ("episode" in infos) == (not have_gymnasium)
+        e = brisa.make("Eboat63-v0", max_episode_steps=1)
+        e.reset(seed=0)
+        _, reward, _, truncated, info = e.step(np.zeros(3, np.float32))
+        assert truncated and info["episode_length"] == 1 and info["episode_return"] == reward
+        assert ("episode" in info) == (not have_gymnasium)
+        if not have_gymnasium:
+            assert info["episode"] == {"r": reward, "l": 1}
+            assert (infos["episode"]["l"] == 2).all()
