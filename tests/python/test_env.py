@@ -266,3 +266,19 @@ def test_reset_option_obstacles_may_move():
     island = {"type": "island", "polygon": [[60, -20], [70, -20], [65, -10]], "motion": {"velocity_ne_mps": [1, 0]}}
     with pytest.raises(ValueError, match="does not move"):
         env.reset(seed=0, options={"obstacles": [island]})
+
+
+@pytest.mark.parametrize("options, message", [
+    ({1: 2}, r"reset options: a key must be a string, not 1"),
+    ({"obstacles": [{"type": 5, "north_m": 0, "east_m": 0, "radius_m": 1}]}, r"obstacles\[0\]: 'type' must be a string"),
+    ({"obstacles": [{"type": "buoy", "north_m": 9, "east_m": 0, "radius_m": 1, "name": 5}]}, r"'name' must be a string"),
+    ({"obstacles": [{"type": "buoy", "north_m": 9, "east_m": 0, "radius_m": 1, 3: 4}]}, r"obstacles\[0\]: a key must be"),
+    ({"obstacles": [{"type": "buoy", "north_m": 9, "east_m": 0, "radius_m": 1,
+                     "motion": {"velocity_ne_mps": [-1e30, 0]}}]}, r"must be at most 100 m/s"),
+])
+def test_mistyped_reset_options_are_value_errors(options, message):
+    # they were a bare RuntimeError "Unable to cast Python instance to C++ type"
+    env = brisa.Env("Eboat93-v0")
+    with pytest.raises(ValueError, match=message):
+        env.reset(seed=0, options=options)
+

@@ -41,6 +41,14 @@ double number_at(const py::handle& x, const std::string& where, const std::strin
   }
 }
 
+// x as a string (a dict key, a type or a name), else ValueError
+// "<where>: <what> must be a string, not <repr>".
+std::string text_at(const py::handle& x, const std::string& where, const std::string& what) {
+  if (!py::isinstance<py::str>(x))
+    throw py::value_error(where + ": " + what + " must be a string, not " + std::string(py::str(py::repr(x))));
+  return x.cast<std::string>();
+}
+
 // A [north, east] pair, else ValueError "<where>: '<key>' <shape>".
 brisa::Vec2 pair_from(const py::handle& v, const std::string& where, const std::string& key, const char* shape) {
   if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v) || py::len(v) != 2)
@@ -73,7 +81,7 @@ brisa::Motion motion_from(const py::handle& x, const std::string& where) {
   const std::vector<std::string> known = velocity ? std::vector<std::string>{"velocity_ne_mps"}
                                                   : std::vector<std::string>{"path_ne_m", "speed_mps", "loop"};
   for (const auto& kv : m) {
-    const auto key = kv.first.cast<std::string>();
+    const auto key = text_at(kv.first, where + ": motion", "a key");
     if (std::find(known.begin(), known.end(), key) == known.end())
       throw py::value_error(where + ": motion: unknown key '" + key + "'");
   }
@@ -107,7 +115,7 @@ std::vector<brisa::Obstacle> obstacles_from(const py::handle& list) {
       return number_at(d[k], where, k);
     };
     if (!d.contains("type")) throw py::value_error(where + ": missing key 'type' (buoy, box or island)");
-    const auto type = d["type"].cast<std::string>();
+    const auto type = text_at(d["type"], where, "'type'");
     brisa::Obstacle o;
     std::vector<std::string> known = {"type", "name"};
     if (type == "buoy") {
@@ -128,11 +136,11 @@ std::vector<brisa::Obstacle> obstacles_from(const py::handle& list) {
     } else {
       throw py::value_error(where + ": type '" + type + "' is not one of buoy, box, island");
     }
-    if (d.contains("name")) o.name = d["name"].cast<std::string>();
+    if (d.contains("name")) o.name = text_at(d["name"], where, "'name'");
     if (type != "island") known.push_back("motion");
     if (d.contains("motion")) o.motion = motion_from(d["motion"], where);
     for (const auto& kv : d) {
-      const auto key = kv.first.cast<std::string>();
+      const auto key = text_at(kv.first, where, "a key");
       if (std::find(known.begin(), known.end(), key) == known.end())
         throw py::value_error(where + ": unknown key '" + key + "' for a " + type);
     }
@@ -157,7 +165,7 @@ ResetOptions reset_options(const py::dict& o) {
   get("obstacle_ahead_m", r.obstacle_ahead_m);
   get("obstacle_lateral_m", r.obstacle_lateral_m);
   for (const auto& item : o) {
-    const auto key = item.first.cast<std::string>();
+    const auto key = text_at(item.first, "reset options", "a key");
     if (key != "wind_speed_mps" && key != "wind_from_rad" && key != "heading_rad" &&
         key != "waypoint_distance_m" && key != "waypoint_bearing_rad" && key != "obstacle_ahead_m" &&
         key != "obstacle_lateral_m" && key != "obstacles")
@@ -188,7 +196,7 @@ WeatherChange weather_change(const py::dict& o) {
                                 "gust_intensity", "gust_time_constant_s", "gust_cell_m", "shift_std_deg",
                                 "shift_time_constant_s"};
   for (const auto& item : o) {
-    const auto key = item.first.cast<std::string>();
+    const auto key = text_at(item.first, "set_weather", "a key");
     if (std::find(std::begin(known), std::end(known), key) == std::end(known))
       throw py::value_error("set_weather: unknown key '" + key +
                             "' (known: wind_speed_mps, wind_from_deg, current_speed_mps, current_to_deg, "
