@@ -30,7 +30,26 @@ else:
         def np_random(self) -> np.random.Generator:
             if self._np_random is None:
                 self._np_random = np.random.default_rng()
+                self._np_random_seed = -1  # Gymnasium's mark of an unseeded generator
             return self._np_random
+
+        @np_random.setter
+        def np_random(self, value: np.random.Generator):
+            self._np_random = value
+            self._np_random_seed = -1
+
+        @property
+        def np_random_seed(self) -> int:
+            if self._np_random_seed is None:
+                _ = self.np_random
+            return self._np_random_seed
+
+        def __enter__(self):
+            return self
+
+        def __exit__(self, *args):
+            self.close()
+            return False
 
         @property
         def unwrapped(self):
@@ -80,8 +99,8 @@ def _seed_value(seed):
     if isinstance(seed, bool) or int(seed) != seed:
         raise ValueError(f"seed {seed!r}: expected a non-negative integer")
     seed = int(seed)
-    if seed < 0:
-        raise ValueError(f"seed {seed}: expected a non-negative integer")
+    if seed < 0 or seed > 2**64 - 1:
+        raise ValueError(f"seed {seed}: expected an integer in 0 .. 2**64 - 1")
     return seed
 
 
@@ -108,10 +127,10 @@ class Env(_EnvBase):
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         core_seed = _seed_value(seed)  # checked before anything is seeded
         if HAVE_GYMNASIUM:  # pragma: no cover
-            super().reset(seed=seed)
-        elif seed is not None:
-            self._np_random = np.random.default_rng(seed)
-            self._np_random_seed = seed
+            super().reset(seed=core_seed)
+        elif core_seed is not None:
+            self._np_random = np.random.default_rng(core_seed)
+            self._np_random_seed = core_seed
         return self._core.reset(core_seed, dict(options or {}))
 
     def step(self, action):
@@ -210,9 +229,9 @@ class VectorEnv(_VectorBase):
         if isinstance(seed, (list, tuple)):
             raise ValueError("seed: give one integer (env i gets seed + i) or None")
         core_seed = _seed_value(seed)
-        if seed is not None:  # np_random as gymnasium.vector.VectorEnv.reset(seed) seeds it
-            self._np_random = np.random.default_rng(seed)
-            self._np_random_seed = seed
+        if core_seed is not None:  # np_random as gymnasium.vector.VectorEnv.reset(seed) seeds it
+            self._np_random = np.random.default_rng(core_seed)
+            self._np_random_seed = core_seed
         obs, raw = self._core.reset(core_seed, dict(options or {}))
         return obs, self._infos(raw)
 

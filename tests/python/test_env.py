@@ -228,10 +228,23 @@ def test_a_bad_seed_raises_before_anything_is_seeded():
     env = brisa.make("Eboat63-v0")
     env.reset(seed=5)
     state = env.np_random.bit_generator.state
-    for seed in (-1, True, 2.5):
+    for seed in (-1, True, 2.5, 2**64):  # 2**64 seeded np_random, then the core refused it
         with pytest.raises(ValueError, match="seed"):
             env.reset(seed=seed)
     assert env.np_random.bit_generator.state == state
+    assert env.np_random_seed == 5
+    obs, _ = env.reset(seed=7.0)  # a whole float is that integer, for np_random too
+    assert env.np_random_seed == 7 and isinstance(env.np_random_seed, int)
+    assert (obs == env.reset(seed=7)[0]).all()
+    env.reset(seed=2**64 - 1)
+
+
+def test_env_is_a_context_manager():
+    with brisa.make("Eboat63-v0") as env:
+        env.reset(seed=0)
+    with brisa.make_vec("Eboat63-v0", 2, num_threads=1) as v:
+        v.reset(seed=0)
+    assert v.closed
 
 
 def test_reset_option_obstacles_may_move():
