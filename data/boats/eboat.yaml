@@ -55,7 +55,7 @@ hydrostatics:
   strip_radius_m: 0.4         # spec §2.1 hullRadius
   # Grid centred under the longitudinal CG (x = -0.1317, computed from
   # mass_elements): the real boat floats on its lines. Yara centres it on the
-  # base_link origin, which trims the hull ~2.6 deg by the stern (docs/boat.md).
+  # base_link origin, which trims the hull 1.3 deg by the stern (docs/boat.md).
   grid_center_m: [-0.1317, 0.0, 0.0]
 
 sail:

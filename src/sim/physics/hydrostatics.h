@@ -3,7 +3,9 @@
 // is a half-cylinder of radius R (flat deck through its axis); its immersed
 // segment height is h = R + (depth of the axis below the local surface),
 // and its buoyancy acts vertically through the axis, as the pressure on a
-// circular section does at any heel (VRX applies it at the keel point).
+// circular section does at any heel (VRX applies it at the keel point). The
+// segment is the half-cylinder's only while the deck edge is dry (the
+// E-Boat's leeward strips: to about 22 deg of heel, docs/boat.md).
 #pragma once
 
 #include <cmath>

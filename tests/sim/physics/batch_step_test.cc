@@ -27,7 +27,8 @@ struct Boat {
   SurfaceTrack track;
 };
 
-// Four boats in different conditions: beam reach in calm water, beam reach
+// Four boats in different conditions: beam reach in calm water (its wind
+// changing within each step, as a Weather moves it), beam reach
 // in 8 waves, rudder and sheet moving under power in a current, running
 // with the sheet eased (the boom against its stop).
 std::array<Boat, 4> four_boats() {
@@ -35,6 +36,7 @@ std::array<Boat, 4> four_boats() {
   const BenchCondition waves = make_bench_condition(eboat(), 8, 500);
   std::array<Boat, 4> b;
   b[0] = Boat{calm.world, calm.state, calm.command, {}};
+  b[0].world.wind.rate_n = Vec3(0.2, -0.1, 0.0);  // a weather's wind moving over the step
   b[1] = Boat{waves.world, waves.state, waves.command, {}};
   b[2] = Boat{calm.world, initial_state(eboat(), {3.0, -2.0, 0.5, 1.0}, 7), {}, {}};
   b[2].world.current.velocity_n = Vec3(0.3, -0.2, 0.0);
