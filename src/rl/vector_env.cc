@@ -28,6 +28,10 @@ VectorEnv::VectorEnv(std::shared_ptr<const TaskSpec> task, int num_envs, int num
 
 void VectorEnv::reset(std::optional<std::uint64_t> seed, float* obs, EnvInfo* infos,
                       const ResetOptions& options) {
+  if (const std::string p = reset_options_problem(options); !p.empty()) {  // before any env changes
+    end_episodes();  // refused: a reset is needed, as for one env
+    throw std::invalid_argument(p);
+  }
   const std::size_t od = single_observation_space().dim();
   pool_.parallel_for(num_envs(), [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {

@@ -33,6 +33,11 @@ class VectorEnv {
   const WaypointEnv& env(int i) const { return envs_[static_cast<std::size_t>(i)]; }
   /// For runtime changes (WaypointEnv::set_weather) between steps.
   WaypointEnv& mutable_env(int i) { return envs_[static_cast<std::size_t>(i)]; }
+  /// Ends every episode (as a refused reset does): step() then needs a reset.
+  void end_episodes() {
+    for (WaypointEnv& e : envs_) e.end_episode();
+    started_ = false;
+  }
 
   /// Resets every env: obs [N x obs_dim], infos [N]. options apply to all.
   void reset(std::optional<std::uint64_t> seed, float* obs, EnvInfo* infos,

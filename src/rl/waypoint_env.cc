@@ -54,8 +54,7 @@ double WaypointEnv::draw(const Sampler& s) {
   return s.value;
 }
 
-// "reset options: key = value: rule" for the first bad option, else "".
-static std::string reset_options_problem(const ResetOptions& o) {
+std::string reset_options_problem(const ResetOptions& o) {
   const auto bad = [](const char* key, const std::optional<double>& v, bool positive, bool nonnegative) {
     if (!v) return std::string();
     const double x = *v;
@@ -76,9 +75,8 @@ static std::string reset_options_problem(const ResetOptions& o) {
 
 void WaypointEnv::reset(std::optional<std::uint64_t> seed, const ResetOptions& o, float* obs,
                         EnvInfo& info) {
-  // bad options change nothing (a running episode goes on); past them, not running until the reset is complete
+  running_ = false;  // until the reset is complete: a refused reset ends the episode
   if (const std::string p = reset_options_problem(o); !p.empty()) throw std::invalid_argument(p);
-  running_ = false;
   if (seed) {
     rng_.reseed(*seed);
     seeded_ = true;

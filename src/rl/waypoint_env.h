@@ -55,6 +55,9 @@ struct ResetOptions {
   std::optional<std::vector<Obstacle>> obstacles;
 };
 
+/// "reset options: key = value: rule" for the first bad option, else "".
+std::string reset_options_problem(const ResetOptions& o);
+
 /// Runtime weather changes (Python env.set_weather, docs/weather.md): unset
 /// fields keep their value; they hold until the next reset.
 struct WeatherChange {
@@ -95,6 +98,9 @@ class WaypointEnv {
 
   /// True between reset() and the step that ends the episode.
   bool running() const { return running_; }
+  /// Ends the running episode without a new one (as a refused reset does):
+  /// step() then needs a reset. For option errors found before reset().
+  void end_episode() { running_ = false; }
   int steps() const { return steps_; }
   double max_distance_m() const { return d_max_; }
   Vec2 waypoint_ne() const { return waypoint_; }

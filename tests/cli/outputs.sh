@@ -79,9 +79,10 @@ for c in buoyancy_X_n sail_Y_n rudder_N_nm keel_K_nm propeller_X_n hull_damping_
   head -1 "$TMP/f/trajectory.csv" | tr ',' '\n' | grep -qx "$c" || fail "forces: no column $c"
 done
 
-# A diverged run keeps its outputs, warns and exits 1.
-sed 's/surge_mps: 1}/surge_mps: 80}/' "$TMP/s.yaml" >"$TMP/div.yaml"
+# A diverged run keeps its outputs, warns and exits 1 (a 100 m/s gale on the bow
+# at 20 m/s: the strongest the scenario rules allow; the sea state stays valid).
+printf 'version: 1\nduration_s: 5\nwind: {speed_mps: 100, from_deg: 0}\nstart: {surge_mps: 20}\n' >"$TMP/div.yaml"
 expect_rc 1 "$BRISA" sim "$TMP/div.yaml" --out "$TMP/div"
-expect_in "$ERR" "brisa: warning: the state diverged at t = 0 s"
+expect_in "$ERR" "brisa: warning: the state diverged at t = "
 grep -q '"diverged": true' "$TMP/div/summary.json" || fail "diverged run: summary.json"
 finish

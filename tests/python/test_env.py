@@ -295,3 +295,22 @@ def test_mistyped_reset_options_are_value_errors(options, message):
     with pytest.raises(ValueError, match=message):
         env.reset(seed=0, options=options)
 
+
+
+def test_a_refused_reset_ends_the_episode_whatever_the_reason():
+    # an unknown key, a mistyped value and a bad value: one rule (the episode ends)
+    for bad in ({"x": 1}, {"wind_speed_mps": "fast"}, {"wind_speed_mps": -1.0}):
+        e = brisa.make("Eboat63-v0")
+        e.reset(seed=0)
+        with pytest.raises(ValueError):
+            e.reset(options=bad)
+        with pytest.raises(RuntimeError):
+            e.step(np.zeros(3, np.float32))
+        v = brisa.make_vec("Eboat63-v0", 2, num_threads=1)
+        v.reset(seed=0)
+        with pytest.raises(ValueError):
+            v.reset(options=bad)
+        with pytest.raises(RuntimeError):
+            v.step(np.zeros((2, 3), np.float32))
+        v.reset(seed=1)
+        v.step(np.zeros((2, 3), np.float32))

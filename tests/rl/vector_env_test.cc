@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <cstring>
 #include <stdexcept>
 #include <vector>
@@ -143,6 +145,22 @@ TEST(VectorEnv, AResettingEnvsActionIsNotChecked) {
   EXPECT_EQ(b.info[0].episode_length, 0);
   b.act[0] = std::nanf("");
   EXPECT_THROW(b.step(v), std::invalid_argument);  // env 0 steps now
+}
+
+// A refused reset (a bad option value) changes no env and ends every episode:
+// step() needs a good reset first, as for one env.
+TEST(VectorEnv, ARefusedResetEndsEveryEpisode) {
+  VectorEnv v(load_task_spec("Eboat63-v0"), 3, 1);
+  Buffers b(v);
+  v.reset(0, b.obs.data(), b.info.data());
+  b.step(v);
+  ResetOptions bad;
+  bad.heading_rad = std::nan("");
+  EXPECT_THROW(v.reset(1, b.obs.data(), b.info.data(), bad), std::invalid_argument);
+  for (int i = 0; i < v.num_envs(); ++i) EXPECT_FALSE(v.env(i).running()) << i;
+  EXPECT_THROW(b.step(v), std::logic_error);
+  v.reset(1, b.obs.data(), b.info.data());
+  EXPECT_NO_THROW(b.step(v));
 }
 
 }  // namespace

@@ -216,26 +216,6 @@ TEST(WaypointEnv, StepAfterTheEpisodeEndedNeedsAReset) {
   EXPECT_THROW(env->step(a, obs.data(), r), std::logic_error);
 }
 
-// A reset refused for its options leaves the running episode as it was (a
-// bad value stopped it, an unknown key did not: one rule now).
-TEST(WaypointEnv, ARefusedResetLeavesTheEpisodeRunning) {
-  auto env = make_env("Eboat63-v0");
-  std::vector<float> obs(5);
-  EnvInfo info;
-  StepResult r;
-  const float a[3] = {0, 0, 0};
-  env->reset(0, {}, obs.data(), info);
-  env->step(a, obs.data(), r);
-  const BoatState before = env->simulator().state();
-  ResetOptions bad;
-  bad.wind_speed_mps = -1.0;
-  EXPECT_THROW(env->reset(1, bad, obs.data(), info), std::invalid_argument);
-  EXPECT_TRUE(env->running());
-  EXPECT_EQ(env->steps(), 1);
-  EXPECT_EQ(env->simulator().state().eta, before.eta);
-  EXPECT_NO_THROW(env->step(a, obs.data(), r));
-}
-
 // step_group batches the envs' physics four boats at a time; each env gets
 // the bits it gets from step() alone, whatever its neighbours and episode
 // phase (groups of 4 + 2, envs ending at different steps, then reset).

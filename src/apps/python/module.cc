@@ -307,7 +307,14 @@ class PyEnv {
   py::tuple reset(std::optional<std::uint64_t> seed, const py::dict& options) {
     py::array_t<float> obs(obs_dim());
     EnvInfo info;
-    env_->reset(seed, reset_options(options), obs.mutable_data(), info);
+    ResetOptions o;
+    try {
+      o = reset_options(options);
+    } catch (...) {  // refused: the episode ends, as for a bad value (WaypointEnv::reset)
+      env_->end_episode();
+      throw;
+    }
+    env_->reset(seed, o, obs.mutable_data(), info);
     return py::make_tuple(obs, info_dict(info));
   }
   py::tuple step(const F32& action) {
@@ -358,7 +365,14 @@ class PyVectorEnv {
     return weather_dict(e.weather(), e.simulator().world());
   }
   py::tuple reset(std::optional<std::uint64_t> seed, const py::dict& options) {
-    const ResetOptions o = reset_options(options);
+    ResetOptions o;
+    try {
+      o = reset_options(options);
+    } catch (...) {  // refused: every episode ends, as VectorEnv::reset does for a bad value
+      const auto lock = hold();
+      v_.end_episodes();
+      throw;
+    }
     py::array_t<float> obs({v_.num_envs(), v_.obs_dim()});
     float* po = obs.mutable_data();
     const auto lock = hold();
