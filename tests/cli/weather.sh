@@ -54,11 +54,14 @@ if [ -w /dev/full ]; then
   expect_rc 1 "$BRISA" weather "$ROOT/data/scenarios/gusty_triangle.yaml" --duration 100 --out /dev/full
   [ -c /dev/full ] || fail "a failed write to /dev/full removed or replaced it"
 fi
-# A bad scenario leaves an existing --out as it was (rows are staged beside it).
+# A rejected scenario leaves an existing --out as it was (checked before it is opened);
+# --out is written through a link, which stays one.
 echo keep >"$TMP/keep.csv"
 expect_rc 3 "$BRISA" weather "$TMP/huge.yaml" --out "$TMP/keep.csv"
 [ "$(cat "$TMP/keep.csv")" = keep ] || fail "a rejected weather truncated or removed --out"
-ls "$TMP" | grep -q brisa-tmp && fail "a staged weather file was left behind"
+ln -s keep.csv "$TMP/link.csv"
+expect_rc 0 "$BRISA" weather "$ROOT/data/scenarios/gusty_triangle.yaml" --duration 2 --out "$TMP/link.csv"
+[ -L "$TMP/link.csv" ] && head -1 "$TMP/keep.csv" | grep -q '^t_s,' || fail "--out through a link: not written through it"
 # 30 days at most, also when the duration is the scenario's (a 1e9 s scenario would run for hours).
 printf 'version: 1\nduration_s: 1e9\n' >"$TMP/long.yaml"
 expect_rc 2 "$BRISA" weather "$TMP/long.yaml" --period 1e6 --out "$TMP/long.csv"

@@ -7,11 +7,11 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <cstring>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include "apps/cli/cli_common.h"
 #include "core/rng.h"
@@ -40,13 +40,23 @@ double compass_2dp(double rad) {
 
 double from_deg(const Vec3& v) { return compass_2dp(std::atan2(-v.y(), -v.x())); }
 
-// The rows into f; std::invalid_argument when the scenario's weather is
-// rejected (at the start or by an event).
-void write_rows(const Scenario& s, const BoatModel& model, double duration, double period_s, std::FILE* f) {
-  World world = make_world(s, model.gravity);
-  Weather w(weather_spec(s), derive_seed(s.seed, kWeatherSeedStream), model.gravity);
+// The scenario's weather, built (and so checked) before any output is opened.
+struct WeatherRun {
+  World world;
+  Weather weather;
+};
+WeatherRun start_weather(const Scenario& s, const BoatModel& model) {
+  WeatherRun r{make_world(s, model.gravity),
+               Weather(weather_spec(s), derive_seed(s.seed, kWeatherSeedStream), model.gravity)};
+  r.weather.start(0.0, Vec2(s.start.north_m, s.start.east_m), r.world);
+  return r;
+}
+
+// The rows into f; std::invalid_argument when an event's weather is rejected.
+void write_rows(const Scenario& s, WeatherRun& run, double duration, double period_s, std::FILE* f) {
+  World& world = run.world;
+  Weather& w = run.weather;
   const Vec2 at(s.start.north_m, s.start.east_m);
-  w.start(0.0, at, world);
   std::fprintf(f, "t_s,tws_mps,twd_deg,mean_tws_mps,mean_twd_deg,hs_m,tp_s,sea_from_deg,elevation_m,"
                   "current_mps,current_to_deg\n");
   const std::int64_t n = step_index(duration, s.dt_s), every = std::max<std::int64_t>(1, step_index(period_s, s.dt_s));
@@ -78,38 +88,31 @@ int run_weather(const WeatherArgs& a) {
                 format_number(s.duration_s) + " s; give a shorter --duration");
     return kUsage;
   }
-  // Rows to a regular --out (or a new one) go to a file beside it, renamed
-  // over it once complete: a bad scenario or a failed write never leaves it
-  // cut short or removed. Anything else (/dev/stdout, a pipe) is written as is.
-  struct stat st {};
-  const bool staged = !a.out.empty() && (::stat(a.out.c_str(), &st) != 0 || S_ISREG(st.st_mode));
-  const std::string tmp = staged ? a.out + ".brisa-tmp-" + std::to_string(::getpid()) : a.out;
-  std::FILE* f = a.out.empty() ? stdout : std::fopen(tmp.c_str(), "w");
+  std::optional<WeatherRun> run;
+  try {
+    run.emplace(start_weather(s, model));
+  } catch (const std::invalid_argument& e) {  // as brisa sim and brisa check: the input's fault; nothing written
+    print_error(s.file + ": " + e.what());
+    return kBadInput;
+  }
+  std::FILE* f = a.out.empty() ? stdout : std::fopen(a.out.c_str(), "w");  // through links, keeping the mode
   if (!f) throw std::runtime_error("cannot write " + a.out + " (" + std::strerror(errno) + ")");
   const std::string name = a.out.empty() ? "standard output" : a.out;
   int rc = kOk;
   try {
-    write_rows(s, model, duration, a.period_s, f);
-  } catch (const std::invalid_argument& e) {  // as brisa sim and brisa check: the input's fault
+    write_rows(s, *run, duration, a.period_s, f);
+  } catch (const std::invalid_argument& e) {  // an event's weather
     print_error(s.file + ": " + e.what());
     rc = kBadInput;
   }
   const bool written = std::fflush(f) == 0 && !std::ferror(f);
   const bool closed = f == stdout || std::fclose(f) == 0;
-  if (a.out.empty()) {
-    if (rc == kOk && !(written && closed)) throw std::runtime_error("cannot write " + name);
-    return rc;
+  if ((rc != kOk || !(written && closed)) && !a.out.empty()) {
+    // no partial file; only a plain file is removed (never /dev/full, a pipe or a link's target)
+    struct stat st {};
+    if (::lstat(a.out.c_str(), &st) == 0 && S_ISREG(st.st_mode)) std::remove(a.out.c_str());
   }
-  if (rc != kOk || !(written && closed)) {
-    if (staged) std::remove(tmp.c_str());
-    if (rc == kOk) throw std::runtime_error("cannot write " + name);
-    return rc;
-  }
-  if (staged && std::rename(tmp.c_str(), a.out.c_str()) != 0) {
-    const int err = errno;
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + name + " (" + std::strerror(err) + ")");
-  }
+  if (rc == kOk && !(written && closed)) throw std::runtime_error("cannot write " + name);
   return rc;
 }
 
