@@ -153,7 +153,7 @@ expect_rc 2 "$BRISA" train --env CartPole-v1 --algo ppo --seed -1 --steps 1 --ou
 expect_rc 2 "$BRISA" train --env CartPole-v1 --algo ppo --seed 18446744073709551616 --steps 1 --out "$TMP/x"
 mkdir -p "$TMP/badrun" && echo '{"env": "CartPole-v1", "algo": "ppo", "steps": "abc", "seed": -3}' >"$TMP/badrun/run.json"
 expect_rc 3 "$BRISA" train --resume "$TMP/badrun"
-expect_in "$ERR" 'run.json: steps = "abc": must be a positive integer'
+expect_in "$ERR" 'run.json: steps = "abc": must be an integer in 1 .. 1000000000000'
 expect_in "$ERR" 'run.json: seed = -3: must be an integer in 0 .. 18446744073709551615'
 # a bad env id or override writes nothing; --out naming a file is a usage error
 expect_rc 3 "$BRISA" train --env NoSuch-v0 --algo ppo --steps 256 --out "$TMP/none1"

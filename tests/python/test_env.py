@@ -102,7 +102,7 @@ def test_oracle_succeeds_in_most_episodes(env63):
             if terminated or truncated:
                 break
         successes += info["is_success"]
-        returns.append(info["episode"]["r"])
+        returns.append(info["episode_return"])
         if info["is_success"]:
             assert terminated and reward == 1.0
     assert successes >= 18
@@ -125,7 +125,7 @@ def test_truncated_at_300_steps(env63):
         _, _, terminated, truncated, info = env63.step(np.array([-1, 0, 0], np.float32))
         assert not terminated
         assert truncated == (k == 300)
-    assert info["episode"]["l"] == 300
+    assert info["episode_length"] == 300
 
 
 def test_step_after_the_end_needs_a_reset():

@@ -58,6 +58,6 @@ def test_python_torch_and_cpp_give_the_same_episodes(trained):
             lengths[j] += 1
             if terminated or truncated:
                 running[j] = False
-                returns[j] = info["episode"]["r"]  # the C++ double sum, as brisa eval reports it
+                returns[j] = info["episode_return"]  # the C++ double sum, as brisa eval reports it
     assert cpp["mean_length"] == pytest.approx(np.mean(lengths), abs=1e-12)
     assert cpp["mean_return"] == pytest.approx(np.mean(returns), abs=1e-12)

@@ -41,7 +41,7 @@ def test_next_step_autoreset():
         obs, rew, term, trunc, infos = v.step(zero)
         ref = single.step(zero[0])
         assert np.array_equal(obs[0], ref[0])
-    assert trunc.all() and infos["_episode"].all() and (infos["episode"]["l"] == 3).all()
+    assert trunc.all() and infos["_episode_length"].all() and (infos["episode_length"] == 3).all()
     obs, rew, term, trunc, infos = v.step(np.ones((2, 3), np.float32))  # reset step: action ignored
     ref_obs, _ = single.reset()
     assert np.array_equal(obs[0], ref_obs)
@@ -194,3 +194,36 @@ def test_episode_statistics_and_gymnasiums_wrapper(monkeypatch):
         if not have_gymnasium:
             assert info["episode"] == {"r": reward, "l": 1}
             assert (infos["episode"]["l"] == 2).all()
+
+
+def test_a_finalizer_that_steps_the_env_does_not_deadlock():
+    # Python objects are made with the env's lock free: a finalizer run by a
+    # collection inside step() may call the same env (it hung before)
+    import faulthandler
+    import gc
+
+    v = brisa.make_vec("Eboat63-v0", 2, num_threads=1)
+    v.reset(seed=0)
+    a = np.zeros((2, 3), np.float32)
+    stepped = []
+
+    class Steps:
+        def __del__(self):
+            v.step(a)
+            stepped.append(True)
+
+    faulthandler.dump_traceback_later(60, exit=True)  # a hang ends the run, loudly
+    old = gc.get_threshold()
+    try:
+        gc.collect()
+        gc.set_threshold(1, 1000, 1000)
+        cycle = Steps()
+        cycle.self = cycle
+        del cycle
+        for _ in range(5):
+            v.step(a)
+    finally:
+        gc.set_threshold(*old)
+        faulthandler.cancel_dump_traceback_later()
+    gc.collect()
+    assert stepped == [True]

@@ -137,8 +137,9 @@ int run_mission_command(const MissionArgs& a) {
   std::vector<Diagnostic> problems;  // before anything is written
   for (const Controller& c : controllers)
     for (const Diagnostic& d : agents::mission_problems(sc, *c.task))
-      if (std::find_if(problems.begin(), problems.end(), [&](const Diagnostic& x) { return x.key == d.key; }) ==
-          problems.end())
+      if (std::find_if(problems.begin(), problems.end(), [&](const Diagnostic& x) {
+            return x.key == d.key && x.rule == d.rule;  // once, though several controllers share a task
+          }) == problems.end())
         problems.push_back(d);
   if (!problems.empty()) throw InputError(problems);
 

@@ -38,6 +38,9 @@ struct TrainArgs {
   std::string command;  ///< as typed, for the records
 };
 
+constexpr long kMaxTrainSteps = 1000000000000L;  // --steps, also from run.json
+constexpr long kMaxTrainEnvs = 4096;              // --num-envs
+
 // Fills what --resume DIR did not repeat from DIR/run.json.
 void merge_run_file(TrainArgs& a, const CLI::App& cmd) {
   const std::string path = a.resume + "/run.json";
@@ -48,7 +51,7 @@ void merge_run_file(TrainArgs& a, const CLI::App& cmd) {
   if (!r.is_object()) throw InputError({{path, 0, "", "", "must be a JSON object (as brisa train writes it)"}});
   std::vector<Diagnostic> problems;
   // a value of the option's type and range, as the option itself would take it
-  auto take = [&](const char* opt, const char* key, auto& field, std::int64_t min = 1) {
+  auto take = [&](const char* opt, const char* key, auto& field, std::int64_t min = 1, std::int64_t max = 0) {
     using T = std::decay_t<decltype(field)>;
     if (cmd.count(opt) != 0 || !r.contains(key)) return;
     const Json& v = r[key];
@@ -59,17 +62,18 @@ void merge_run_file(TrainArgs& a, const CLI::App& cmd) {
       if (v.is_number_unsigned()) return void(field = v.get<T>());
       problems.push_back({path, 0, key, v.dump(), "must be an integer in 0 .. 18446744073709551615"});
     } else {
-      if (v.is_number_integer() && v.get<std::int64_t>() >= min && v.get<std::int64_t>() <= std::numeric_limits<T>::max())
+      if (v.is_number_integer() && v.get<std::int64_t>() >= min && v.get<std::int64_t>() <= max)
         return void(field = v.get<T>());
-      problems.push_back({path, 0, key, v.dump(), min > 0 ? "must be a positive integer" : "must be an integer >= 0"});
+      problems.push_back(
+          {path, 0, key, v.dump(), "must be an integer in " + std::to_string(min) + " .. " + std::to_string(max)});
     }
   };
   take("--env", "env", a.env);
   take("--algo", "algo", a.algo);
   take("--config", "config", a.config);
-  take("--steps", "steps", a.steps);
+  take("--steps", "steps", a.steps, 1, kMaxTrainSteps);
   take("--seed", "seed", a.seed);
-  take("--num-envs", "num_envs", a.num_envs, 0);  // 0: the config's
+  take("--num-envs", "num_envs", a.num_envs, 0, kMaxTrainEnvs);  // 0: the config's
   take("--overrides", "overrides", a.overrides);
   if (!problems.empty()) throw InputError(problems);
 }
@@ -209,12 +213,12 @@ Action add_train_command(CLI::App& app) {
   cmd->add_option("--env", a->env, "Task id (data/tasks) or CartPole-v1 / Pendulum-v1");
   cmd->add_option("--algo", a->algo, "ppo or sac")->check(CLI::IsMember({"ppo", "sac"}));
   cmd->add_option("--steps", a->steps, "Env steps to train for (total, also when resuming)")
-      ->check(CLI::Range(1L, 1000000000000L));
+      ->check(CLI::Range(1L, kMaxTrainSteps));
   cmd->add_option("--seed", a->seed, "Seed of the envs, the weights and the sampling (0 .. 2^64-1)")
       ->check(seed_in_range())
       ->type_name("N");
   cmd->add_option("--num-envs", a->num_envs, "Parallel envs (default: the config's, else 1)")
-      ->check(CLI::Range(1, 4096));
+      ->check(CLI::Range(1, static_cast<int>(kMaxTrainEnvs)));
   cmd->add_option("--threads", a->threads, "Env threads (default: min(num envs, cores))")->check(CLI::Range(1, 1024));
   cmd->add_option("--config", a->config, "Agent preset: a file or a name in data/agents (e.g. ppo_paper)");
   cmd->add_option("--overrides", a->overrides, "Task-file overrides (YAML/JSON map)");

@@ -13,6 +13,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -346,7 +347,7 @@ class PyEnv {
 class PyVectorEnv {
  public:
   PyVectorEnv(const std::string& id, const std::string& overrides, int num_envs, int num_threads)
-      : v_(load_task_spec(id, overrides), num_envs, num_threads), infos_(static_cast<std::size_t>(num_envs)) {}
+      : v_(load_task_spec(id, overrides), num_envs, num_threads) {}
   const VectorEnv& vec() const { return v_; }
   void set_weather(std::optional<int> index, const py::dict& kw) {
     const WeatherChange c = weather_change(kw);
@@ -360,9 +361,13 @@ class PyVectorEnv {
   }
   py::dict weather(int index) const {
     if (index < 0 || index >= v_.num_envs()) throw py::index_error("weather: env index out of range");
-    const auto lock = hold();
-    const WaypointEnv& e = v_.env(index);
-    return weather_dict(e.weather(), e.simulator().world());
+    std::optional<std::pair<brisa::WeatherNow, brisa::World>> now;  // copied under the lock, made into Python after
+    {
+      const auto lock = hold();
+      const WaypointEnv& e = v_.env(index);
+      now.emplace(e.weather(), e.simulator().world());
+    }
+    return weather_dict(now->first, now->second);
   }
   py::tuple reset(std::optional<std::uint64_t> seed, const py::dict& options) {
     ResetOptions o;
@@ -375,12 +380,13 @@ class PyVectorEnv {
     }
     py::array_t<float> obs({v_.num_envs(), v_.obs_dim()});
     float* po = obs.mutable_data();
-    const auto lock = hold();
+    std::vector<EnvInfo> infos(static_cast<std::size_t>(v_.num_envs()));
     {
+      const auto lock = hold();
       py::gil_scoped_release release;
-      v_.reset(seed, po, infos_.data(), o);
+      v_.reset(seed, po, infos.data(), o);
     }
-    return py::make_tuple(obs, info_arrays(infos_));
+    return py::make_tuple(obs, info_arrays(infos));  // Python objects made with the lock free
   }
   py::tuple step(const F32& actions) {
     check_action(actions, v_.num_envs(), v_.act_dim());
@@ -391,18 +397,20 @@ class PyVectorEnv {
     auto* pt = reinterpret_cast<std::uint8_t*>(term.mutable_data());
     auto* pu = reinterpret_cast<std::uint8_t*>(trunc.mutable_data());
     const float* pa = actions.data();
-    const auto lock = hold();
+    std::vector<EnvInfo> infos(static_cast<std::size_t>(n));
     {
+      const auto lock = hold();
       py::gil_scoped_release release;
-      v_.step(pa, po, pr, pt, pu, infos_.data());
+      v_.step(pa, po, pr, pt, pu, infos.data());
     }
-    return py::make_tuple(obs, rew, term, trunc, info_arrays(infos_));
+    return py::make_tuple(obs, rew, term, trunc, info_arrays(infos));  // Python objects made with the lock free
   }
 
  private:
   // One call at a time on this VectorEnv from any number of Python threads
-  // (its pool runs one parallel-for at a time; infos_ is shared): the lock is
-  // waited for without the GIL, so a thread inside step() can take it back.
+  // (its pool runs one parallel-for at a time): the lock is waited for
+  // without the GIL, so a thread inside step() can take it back, and held
+  // while no Python object is made (a finalizer may call this env).
   std::unique_lock<std::mutex> hold() const {
     std::unique_lock<std::mutex> lock(busy_, std::defer_lock);
     py::gil_scoped_release release;
@@ -411,7 +419,6 @@ class PyVectorEnv {
   }
 
   VectorEnv v_;
-  std::vector<EnvInfo> infos_;
   mutable std::mutex busy_;
 };
 

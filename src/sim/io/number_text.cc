@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <locale.h>
 #include <string>
 
 namespace brisa {
@@ -44,7 +45,8 @@ NumberText parse_double(std::string_view text, double& out) {
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ptr != s.data() + s.size()) return NumberText::not_a_number;
   if (ec == std::errc::result_out_of_range) {  // past the doubles: overflow is not finite, underflow is ~0
-    const double r = std::strtod(std::string(s).c_str(), nullptr);
+    static const locale_t c_locale = ::newlocale(LC_ALL_MASK, "C", nullptr);  // a '.' whatever the process locale
+    const double r = ::strtod_l(std::string(s).c_str(), nullptr, c_locale);
     if (!std::isfinite(r)) return NumberText::not_finite;
     out = r;
     return NumberText::ok;

@@ -58,8 +58,9 @@ bool read_text_file(const std::string& path, std::string& text, YamlDiagnostics&
 bool parse_yaml(const std::string& text, YamlDiagnostics& d, YAML::Node& root) {
   try {
     const std::vector<YAML::Node> docs = YAML::LoadAll(text);  // all of them, so nothing is skipped unread
-    if (docs.size() > 1) {
-      d.add(node_line(docs[1], 0), "", "",
+    for (std::size_t i = 1; i < docs.size(); ++i) {
+      if (docs[i].IsNull()) continue;  // an empty one (a trailing `---`) holds nothing to miss
+      d.add(node_line(docs[i], 0), "", "",
             "a second YAML document (after `---` or `...`): a Brisa file holds one; remove it or move it to its "
             "own file");
       return false;

@@ -59,8 +59,9 @@ struct CurrentSpec {
 };
 
 /// Bounds of the gust and shift fields' scales: their fastest modes (40.7 /
-/// tau rad/s, 1e5 / L rad/m at the 1e-5 quantile) then stay far inside
-/// fast_cos's range over a 1e9 s scenario; a gust cell of 0 is no cell.
+/// tau rad/s, 20.3 / L rad/m: gust_field.cc's quantiles) then stay inside
+/// fast_cos's range (7e15 rad) over a 1e9 s scenario, the cells drifting
+/// 1e11 m at 100 m/s; a gust cell of 0 is no cell.
 inline constexpr double kMinGustTimeConstant_s = 0.1, kMinShiftTimeConstant_s = 1.0;
 inline constexpr double kMaxGustTimeConstant_s = 1e7, kMinGustCell_m = 1.0, kMaxGustCell_m = 1e7;
 

@@ -140,6 +140,24 @@ TEST(TaskYaml, PartialOverridesKeepTheTasksWeatherAndObstacle) {
   EXPECT_THROW(load_task_spec("Eboat63-v0", "{obstacle: {empty_probability: 0.0}}"), InputError);  // no ahead_m
 }
 
+// Every gust cell a task can draw is 0 or in [1, 1e7] m (0.5 passed the file
+// and then failed every reset, at run time).
+TEST(TaskYaml, AGustCellIsZeroOrAMetreAndMoreForEveryDraw) {
+  for (const char* bad : {"0.5", "{uniform: [0, 5]}", "{uniform: [0.5, 5]}", "{choice: [0, 0.5]}"}) {
+    try {
+      load_task_spec("Eboat63-v0", std::string("{weather: {wind_model: gusty, gust_cell_m: ") + bad + "}}");
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const InputError& e) {
+      ASSERT_EQ(e.diagnostics().size(), 1u) << bad;
+      EXPECT_EQ(e.diagnostics()[0].key, "weather.gust_cell_m") << bad;
+      EXPECT_EQ(e.diagnostics()[0].rule.rfind("must be 0 (the same gust everywhere) or in [1, 1e7] m", 0), 0u);
+    }
+  }
+  for (const char* good : {"0", "1", "{uniform: [0, 0]}", "{uniform: [2, 500]}", "{choice: [0, 100]}"})
+    EXPECT_NO_THROW(load_task_spec("Eboat63-v0", std::string("{weather: {wind_model: gusty, gust_cell_m: ") + good + "}}"))
+        << good;
+}
+
 TEST(TaskYaml, UnknownIdListsTheRegisteredOnes) {
   try {
     load_task_spec("Eboat99-v0");

@@ -384,6 +384,7 @@ TEST_F(ScenarioYaml, ASecondYamlDocumentIsAnError) {
   EXPECT_EQ(d.rule.rfind("a second YAML document", 0), 0u) << d.rule;
   EXPECT_EQ(only_error(kMinimal + "...\nwhatever: [\n").rule.rfind("invalid YAML: ", 0), 0u);
   EXPECT_EQ(parse("---\n" + kMinimal + "...\n").duration_s, 10.0);  // one document, marked
+  EXPECT_EQ(parse(kMinimal + "---\n# nothing more\n").duration_s, 10.0);  // an empty second one
 }
 
 TEST_F(ScenarioYaml, MissingBoatFileIsAttributedToTheBoatKey) {
