@@ -8,6 +8,7 @@
 #include "core/units.h"
 #include "rl/observation.h"
 #include "sim/io/boat_yaml.h"
+#include "sim/io/scenario.h"
 #include "sim/io/yaml_reader.h"
 #include "sim/weather/weather.h"
 
@@ -113,7 +114,7 @@ void read_observation(YamlMap& m, std::vector<ObsTerm>& out) {
 }
 
 void read_reset(YamlMap& m, TaskSpec& t) {
-  read_sampler(m, "wind_speed_mps", t.wind_speed_mps, 1.0, Rule::nonnegative());
+  read_sampler(m, "wind_speed_mps", t.wind_speed_mps, 1.0, Rule::range(0.0, kMaxWindSpeed_mps));  // as a scenario's
   read_sampler(m, "wind_from_deg", t.wind_from_rad, deg2rad(1.0), Rule::any());
   read_sampler(m, "heading_deg", t.heading_rad, deg2rad(1.0), Rule::any());
   m("waypoint_distance_m", t.waypoint_distance_m, Rule::positive());
@@ -164,7 +165,7 @@ void read_weather(YamlMap& m, TaskWeather& w) {
     x("components", w.wave_components, Rule::range(1, 64));
     if (from_wind) {
       w.sea = TaskWeather::Sea::from_wind;
-      read_sampler(x, "fetch_km", w.fetch_m, 1000.0, Rule::nonnegative());
+      read_sampler(x, "fetch_km", w.fetch_m, 1000.0, Rule::range(0.0, kMaxFetch_km));
       for (const char* k : {"significant_height_m", "peak_period_s", "from_deg"})
         if (x.take(k)) x.error(k, "set by the wind with from_wind: true");
       return;
@@ -174,11 +175,11 @@ void read_weather(YamlMap& m, TaskWeather& w) {
     w.sea = TaskWeather::Sea::explicit_spectrum;
     if (!had_spectrum && (!x.has("significant_height_m") || !x.has("peak_period_s")))
       x.problem("give significant_height_m and peak_period_s, or from_wind: true");
-    read_sampler(x, "significant_height_m", w.significant_height_m, 1.0, Rule::nonnegative());
-    read_sampler(x, "peak_period_s", w.peak_period_s, 1.0, Rule::positive());
+    read_sampler(x, "significant_height_m", w.significant_height_m, 1.0, Rule::range(0.0, kMaxWaveHeight_m));
+    read_sampler(x, "peak_period_s", w.peak_period_s, 1.0, Rule::range(kMinPeakPeriod_s, kMaxPeakPeriod_s));
     read_sampler(x, "from_deg", w.waves_from_rad, deg, Rule::any());
   });
-  read_sampler(m, "current_speed_mps", w.current_speed_mps, 1.0, Rule::nonnegative());
+  read_sampler(m, "current_speed_mps", w.current_speed_mps, 1.0, Rule::range(0.0, kMaxCurrentSpeed_mps));
   read_sampler(m, "current_to_deg", w.current_to_rad, deg, Rule::any());
 }
 

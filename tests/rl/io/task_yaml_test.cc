@@ -158,6 +158,33 @@ TEST(TaskYaml, AGustCellIsZeroOrAMetreAndMoreForEveryDraw) {
         << good;
 }
 
+// The weather a task draws stays in the scenario file's ranges (past them the
+// first physics step diverged).
+TEST(TaskYaml, WeatherDrawsKeepTheScenarioRanges) {
+  const struct {
+    const char* overrides;
+    const char* key;
+  } cases[] = {
+      {"{reset: {wind_speed_mps: {uniform: [2, 150]}}}", "reset.wind_speed_mps.uniform[1]"},
+      {"{weather: {current_speed_mps: 11}}", "weather.current_speed_mps"},
+      {"{weather: {waves: {significant_height_m: 31, peak_period_s: 3}}}", "weather.waves.significant_height_m"},
+      {"{weather: {waves: {significant_height_m: 1, peak_period_s: {choice: [3, 0.1]}}}}",
+       "weather.waves.peak_period_s.choice[1]"},
+  };
+  for (const auto& c : cases) {
+    try {
+      load_task_spec("Eboat63-v0", c.overrides);
+      ADD_FAILURE() << c.overrides << " accepted";
+    } catch (const InputError& e) {
+      ASSERT_FALSE(e.diagnostics().empty());
+      EXPECT_EQ(e.diagnostics()[0].key, c.key) << c.overrides;
+      EXPECT_EQ(e.diagnostics()[0].rule.rfind("must be in [", 0), 0u) << e.diagnostics()[0].rule;
+    }
+  }
+  EXPECT_NO_THROW(load_task_spec("Eboat63-v0", "{weather: {current_speed_mps: 10, waves: {significant_height_m: 30, "
+                                               "peak_period_s: 30}}}"));
+}
+
 TEST(TaskYaml, UnknownIdListsTheRegisteredOnes) {
   try {
     load_task_spec("Eboat99-v0");
