@@ -126,12 +126,13 @@ class Env(_EnvBase):
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         core_seed = _seed_value(seed)  # checked before anything is seeded
+        out = self._core.reset(core_seed, dict(options or {}))  # a refused reset seeds nothing
         if HAVE_GYMNASIUM:  # pragma: no cover
             super().reset(seed=core_seed)
         elif core_seed is not None:
             self._np_random = np.random.default_rng(core_seed)
             self._np_random_seed = core_seed
-        return self._core.reset(core_seed, dict(options or {}))
+        return out
 
     def step(self, action):
         a = _check_action(action, self.action_space.shape)
@@ -229,10 +230,10 @@ class VectorEnv(_VectorBase):
         if isinstance(seed, (list, tuple)):
             raise ValueError("seed: give one integer (env i gets seed + i) or None")
         core_seed = _seed_value(seed)
+        obs, raw = self._core.reset(core_seed, dict(options or {}))  # a refused reset seeds nothing
         if core_seed is not None:  # np_random as gymnasium.vector.VectorEnv.reset(seed) seeds it
             self._np_random = np.random.default_rng(core_seed)
             self._np_random_seed = core_seed
-        obs, raw = self._core.reset(core_seed, dict(options or {}))
         return obs, self._infos(raw)
 
     def step(self, actions):

@@ -187,7 +187,9 @@ void check_weather_change(const WeatherChange& c) {
   check_current(c.current_speed_mps.value_or(0.0), c.current_to_rad.value_or(0.0));
 }
 
-// Every value is checked (the files' rules) before anything changes.
+// Every value is checked before anything changes: finite, and the files'
+// lower bounds and gust rules; speeds have no upper bound here (a stress
+// test may blow the boat over: the step flags the state, the env ends).
 void WaypointEnv::set_weather(const WeatherChange& c) {
   check_weather_change(c);
   Weather& w = sim_.mutable_weather();

@@ -302,14 +302,17 @@ def test_a_refused_reset_ends_the_episode_whatever_the_reason():
     for bad in ({"x": 1}, {"wind_speed_mps": "fast"}, {"wind_speed_mps": -1.0}):
         e = brisa.make("Eboat63-v0")
         e.reset(seed=0)
+        state = e.np_random.bit_generator.state
         with pytest.raises(ValueError):
-            e.reset(options=bad)
+            e.reset(seed=99, options=bad)
+        assert e.np_random.bit_generator.state == state and e.np_random_seed == 0  # nothing reseeded
         with pytest.raises(RuntimeError):
             e.step(np.zeros(3, np.float32))
         v = brisa.make_vec("Eboat63-v0", 2, num_threads=1)
         v.reset(seed=0)
         with pytest.raises(ValueError):
-            v.reset(options=bad)
+            v.reset(seed=99, options=bad)
+        assert v.np_random_seed == 0
         with pytest.raises(RuntimeError):
             v.step(np.zeros((2, 3), np.float32))
         v.reset(seed=1)

@@ -205,11 +205,12 @@ def test_a_finalizer_that_steps_the_env_does_not_deadlock():
     v = brisa.make_vec("Eboat63-v0", 2, num_threads=1)
     v.reset(seed=0)
     a = np.zeros((2, 3), np.float32)
+    core = v._core  # the binding itself: the collection then lands while it builds the infos
     stepped = []
 
     class Steps:
         def __del__(self):
-            v.step(a)
+            core.step(a)
             stepped.append(True)
 
     faulthandler.dump_traceback_later(60, exit=True)  # a hang ends the run, loudly
@@ -221,7 +222,7 @@ def test_a_finalizer_that_steps_the_env_does_not_deadlock():
         cycle.self = cycle
         del cycle
         for _ in range(5):
-            v.step(a)
+            core.step(a)
     finally:
         gc.set_threshold(*old)
         faulthandler.cancel_dump_traceback_later()

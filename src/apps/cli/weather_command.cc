@@ -108,7 +108,7 @@ int run_weather(const WeatherArgs& a) {
   const bool written = std::fflush(f) == 0 && !std::ferror(f);
   const bool closed = f == stdout || std::fclose(f) == 0;
   if ((rc != kOk || !(written && closed)) && !a.out.empty()) {
-    // no partial file; only a plain file is removed (never /dev/full, a pipe or a link's target)
+    // no partial plain file (a device, pipe or link is left: never /dev/full, never a link's target)
     struct stat st {};
     if (::lstat(a.out.c_str(), &st) == 0 && S_ISREG(st.st_mode)) std::remove(a.out.c_str());
   }

@@ -53,9 +53,11 @@ void read_sampler(YamlMap& m, std::string_view key, Sampler& s, double scale, Ru
   }
   YamlMap c(m.diagnostics(), *n, m.path(key), m.line(key), false);
   std::vector<double> uniform, choice;
+  const bool has_u = c.has("uniform"), has_ch = c.has("choice");  // given, whether or not valid
   const bool u = c("uniform", uniform, rule), ch = c("choice", choice, rule);
   c.finish();
-  if (u == ch) return c.problem("give a number, {uniform: [lo, hi]} or {choice: [values]}");
+  if (has_u == has_ch) return c.problem("give a number, {uniform: [lo, hi]} or {choice: [values]}");
+  if (!u && !ch) return;  // the value broke its rule: reported
   Sampler out;
   if (u) {
     if (uniform.size() != 2 || !(uniform[0] <= uniform[1]))

@@ -176,7 +176,7 @@ TEST(TaskYaml, WeatherDrawsKeepTheScenarioRanges) {
       load_task_spec("Eboat63-v0", c.overrides);
       ADD_FAILURE() << c.overrides << " accepted";
     } catch (const InputError& e) {
-      ASSERT_FALSE(e.diagnostics().empty());
+      ASSERT_EQ(e.diagnostics().size(), 1u) << c.overrides << ": " << e.what();  // no "give a number, ..." too
       EXPECT_EQ(e.diagnostics()[0].key, c.key) << c.overrides;
       EXPECT_EQ(e.diagnostics()[0].rule.rfind("must be in [", 0), 0u) << e.diagnostics()[0].rule;
     }
