@@ -17,6 +17,20 @@ inline const BoatModel& eboat() {
   return m;
 }
 
+/// The E-Boat with no gravity, water or air and no damping: a free rigid
+/// body (with its added mass), for the conservation tests.
+inline BoatModel free_body() {
+  BoatModel m = eboat();
+  m.gravity = 0.0;
+  m.rho_g_water = 0.0;
+  m.d_lin.setZero();
+  m.d_quad.setZero();
+  m.sail.half_rho_area = m.rudder.half_rho_area = m.keel.half_rho_area = 0.0;
+  m.windage_x = m.windage_y = 0.0;
+  m.boom_damping = 0.0;
+  return m;
+}
+
 /// World with a true wind of `kn` knots blowing from compass `from_deg`.
 inline World wind_world(double kn, double from_deg) {
   World w;

@@ -361,13 +361,12 @@ class PyVectorEnv {
   }
   py::dict weather(int index) const {
     if (index < 0 || index >= v_.num_envs()) throw py::index_error("weather: env index out of range");
-    std::optional<std::pair<brisa::WeatherNow, brisa::World>> now;  // copied under the lock, made into Python after
-    {
+    const auto [now, world] = [&] {  // copied under the lock, made into Python after
       const auto lock = hold();
       const WaypointEnv& e = v_.env(index);
-      now.emplace(e.weather(), e.simulator().world());
-    }
-    return weather_dict(now->first, now->second);
+      return std::pair(e.weather(), e.simulator().world());
+    }();
+    return weather_dict(now, world);
   }
   py::tuple reset(std::optional<std::uint64_t> seed, const py::dict& options) {
     ResetOptions o;

@@ -145,13 +145,11 @@ void read_weather(YamlMap& m, TaskWeather& w) {
       const int line = m.line("gust_cell_m");
       read_sampler(m, "gust_cell_m", w.gust_cell_m, 1.0, Rule::range(0.0, kMaxGustCell_m));
       const Sampler& g = w.gust_cell_m;
-      const auto cell_ok = [](double x) { return x == 0.0 || x >= kMinGustCell_m; };
-      const bool ok = g.kind == Sampler::Kind::constant  ? cell_ok(g.value)
-                      : g.kind == Sampler::Kind::uniform ? cell_ok(g.lo) && (g.lo > 0.0 || g.hi == 0.0)
-                                                         : std::all_of(g.values.begin(), g.values.end(), cell_ok);
-      if (!ok)
-        m.diagnostics().add(line, m.path("gust_cell_m"), "",
-                            "must be 0 (the same gust everywhere) or in [1, 1e7] m, every value it draws");
+      const bool ok = g.kind == Sampler::Kind::constant ? gust_cell_allowed(g.value)
+                      : g.kind == Sampler::Kind::uniform
+                          ? gust_cell_allowed(g.lo) && gust_cell_allowed(g.hi) && (g.lo > 0.0 || g.hi == 0.0)
+                          : std::all_of(g.values.begin(), g.values.end(), gust_cell_allowed);
+      if (!ok) m.diagnostics().add(line, m.path("gust_cell_m"), "", std::string(kGustCellRule) + ", every value it draws");
     }
     read_sampler(m, "shift_std_deg", w.shift_std_rad, deg, Rule::range(0.0, 90.0));
     read_sampler(m, "shift_time_constant_s", w.shift_time_constant_s, 1.0,

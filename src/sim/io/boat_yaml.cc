@@ -47,7 +47,7 @@ std::string three_digits(double x) {
 }
 
 // The calm-water equilibrium every simulation starts from exists (a boat
-// whose CG is too far off the centre line finds none and would start out
+// whose CG is far off the grid's centre may find none and would start out
 // of balance).
 void refuse_without_equilibrium(const BoatModel& m, const std::string& path, const YamlDiagnostics& d) {
   const HydrostaticSolution eq = solve_hydrostatic_equilibrium(m);
@@ -57,8 +57,9 @@ void refuse_without_equilibrium(const BoatModel& m, const std::string& path, con
                          three_digits(m.r_g.z()) + "] m";
   throw InputError({{path, d.line_of("mass_elements"), "mass_elements", cg,
                      "no calm-water equilibrium found: after " + std::to_string(kHydrostaticIterations) +
-                         " Newton steps from upright the heave force and roll and pitch moments are still " + three_digits(eq.residual) + " N, N m" +
-                         " (at roll " + three_digits(rad2deg(x[1])) + " deg, pitch " + three_digits(rad2deg(x[2])) +
+                         " Newton steps from upright the heave force and roll and pitch moments are still " +
+                         three_digits(eq.residual) + " N, N m (at roll " + three_digits(rad2deg(x[1])) +
+                         " deg, pitch " + three_digits(rad2deg(x[2])) +
                          " deg); bring the CG closer to the hydrostatics grid's centre"}});
 }
 

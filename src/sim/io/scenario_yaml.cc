@@ -63,9 +63,8 @@ void read_start(YamlMap& m, StartPose& s) {
 void read_gusts(YamlMap& m, GustParams& g) {
   m("gust_intensity", g.gust_intensity, Rule::range(0.0, 1.0));
   m("gust_time_constant_s", g.gust_time_constant_s, Rule::range(kMinGustTimeConstant_s, kMaxGustTimeConstant_s));
-  if (m("gust_cell_m", g.gust_cell_m, Rule::range(0.0, kMaxGustCell_m)) && g.gust_cell_m > 0.0 &&
-      g.gust_cell_m < kMinGustCell_m)
-    m.error("gust_cell_m", "must be 0 (the same gust everywhere) or in [1, 1e7] m");
+  if (m("gust_cell_m", g.gust_cell_m) && !gust_cell_allowed(g.gust_cell_m))
+    m.error("gust_cell_m", kGustCellRule);
   read_deg(m, "shift_std_deg", g.shift_std_rad, Rule::range(0.0, 90.0));
   m("shift_time_constant_s", g.shift_time_constant_s, Rule::range(kMinShiftTimeConstant_s, kMaxGustTimeConstant_s));
 }

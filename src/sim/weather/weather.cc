@@ -49,9 +49,8 @@ void check_gust_params(const GustParams& g) {
   require_range("gust_intensity", g.gust_intensity, 0.0, 1.0, false, "must be in [0, 1]");
   require_range("gust_time_constant_s", g.gust_time_constant_s, kMinGustTimeConstant_s, kMaxGustTimeConstant_s,
                 false, "must be in [0.1, 1e7] s");
-  if (g.gust_cell_m != 0.0)
-    require_range("gust_cell_m", g.gust_cell_m, kMinGustCell_m, kMaxGustCell_m, false,
-                  "must be 0 (the same gust everywhere) or in [1, 1e7] m");
+  if (!gust_cell_allowed(g.gust_cell_m))
+    throw std::invalid_argument("weather: gust_cell_m = " + number(g.gust_cell_m) + ": " + kGustCellRule);
   require_range("shift_std_deg", rad2deg(g.shift_std_rad), 0.0, 90.0, false, "must be in [0, 90]");
   require_range("shift_time_constant_s", g.shift_time_constant_s, kMinShiftTimeConstant_s, kMaxGustTimeConstant_s,
                 false, "must be in [1, 1e7] s");

@@ -64,6 +64,10 @@ struct CurrentSpec {
 /// 1e11 m at 100 m/s; a gust cell of 0 is no cell.
 inline constexpr double kMinGustTimeConstant_s = 0.1, kMinShiftTimeConstant_s = 1.0;
 inline constexpr double kMaxGustTimeConstant_s = 1e7, kMinGustCell_m = 1.0, kMaxGustCell_m = 1e7;
+inline bool gust_cell_allowed(double cell_m) {
+  return cell_m == 0.0 || (cell_m >= kMinGustCell_m && cell_m <= kMaxGustCell_m);
+}
+inline constexpr const char* kGustCellRule = "must be 0 (the same gust everywhere) or in [1, 1e7] m";
 
 /// The rules of the scenario and task files, for values given at run time:
 /// throw std::invalid_argument("weather: key = value: rule").

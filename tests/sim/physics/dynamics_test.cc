@@ -138,13 +138,7 @@ TEST(Dynamics, AUniformCurrentCarriesATurningBoat) {
 // the free body is constant, which fixes the sign of the Coriolis terms
 // (their work is zero either way; the energy test cannot).
 TEST(Dynamics, AFreeBodyKeepsItsWorldMomentum) {
-  BoatModel m = eboat();
-  m.gravity = 0.0;
-  m.rho_g_water = 0.0;
-  m.d_lin.setZero();
-  m.d_quad.setZero();
-  m.sail.half_rho_area = m.rudder.half_rho_area = m.keel.half_rho_area = 0.0;
-  m.windage_x = m.windage_y = 0.0;
+  const BoatModel m = testing::free_body();
   const Mat6 mm = m.m_rb + m.m_a;
   BoatState s = initial_state(m, {}, 0);
   s.eta[2] = -10.0;

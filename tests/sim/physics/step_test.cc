@@ -155,14 +155,7 @@ TEST(Step, BoomStaysWithinTheSheetLimit) {
 
 TEST(Step, FreeRigidBodyConservesKineticEnergy) {
   // no water, no air, no gravity: (M_RB + M_A) nu_dot = -C nu conserves 0.5 nu' M nu
-  BoatModel m = eboat();
-  m.gravity = 0.0;
-  m.rho_g_water = 0.0;
-  m.d_lin.setZero();
-  m.d_quad.setZero();
-  m.sail.half_rho_area = m.rudder.half_rho_area = m.keel.half_rho_area = 0.0;
-  m.windage_x = m.windage_y = 0.0;
-  m.boom_damping = 0.0;
+  const BoatModel m = testing::free_body();
   const Mat6 mm = m.m_rb + m.m_a;
   BoatState s = initial_state(m, {}, 0);
   s.eta[2] = -10.0;
