@@ -11,17 +11,6 @@
 
 namespace brisa {
 
-void SegmentAreaTable::init() {
-  for (int i = 0; i <= kN; ++i) {
-    const double sv = static_cast<double>(i) / kN;
-    const double u = sv * sv;
-    const double root = std::sqrt(std::max(0.0, 2.0 - u));
-    g[static_cast<std::size_t>(i)] = std::acos(1.0 - u) - (1.0 - u) * sv * root;
-    dg[static_cast<std::size_t>(i)] = 4.0 * u * root;
-  }
-}
-
-
 double BoatModel::thrust(int level) const {
   level = std::clamp(level, -propeller_max_level, propeller_max_level);
   return propeller_thrust[static_cast<std::size_t>(level + propeller_max_level)];
@@ -190,11 +179,10 @@ BoatModel compile_boat_model(const BoatParams& p, const std::string& file) {
   m.gravity = h.gravity_mps2;
   m.rho_water = h.water_density_kgm3;
   m.rho_g_water = h.water_density_kgm3 * h.gravity_mps2;
-  m.segment.init();
-  // it floats: the weight within the buoyancy of the strips fully immersed
+  // it floats: the weight within the buoyancy of the strips fully immersed (half discs, A = pi R^2 / 2)
   const double weight = m.mass_kg * m.gravity;
   const double full_buoyancy =
-      m.n_strips * m.rho_g_water * m.strip_length_m * m.strip_radius_m * m.strip_radius_m * m.segment.area_ratio(1.0);
+      m.n_strips * m.rho_g_water * m.strip_length_m * m.strip_radius_m * m.strip_radius_m * (0.5 * kPi);
   if (!(weight < full_buoyancy))
     throw InputError({{file, 0, "mass_elements", short_number(m.mass_kg) + " kg",
                        "the boat sinks: its weight " + short_number(weight) + " N exceeds the buoyancy of its " +

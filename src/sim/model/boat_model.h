@@ -30,30 +30,6 @@ struct FoilCoefficients {
   }
 };
 
-/// Dimensionless circular-segment area A(h)/R^2 tabulated over s = sqrt(h/R)
-/// (a smooth function of s, ~ (4 sqrt 2 / 3) s^3 near 0), cubic Hermite with
-/// the exact derivative: |error| < 2e-9 R^2 (tests/sim/physics).
-struct SegmentAreaTable {
-  static constexpr int kN = 128;
-  std::array<double, kN + 1> g{};   ///< A/R^2 at s_i = i/kN
-  std::array<double, kN + 1> dg{};  ///< d(A/R^2)/ds at s_i
-  void init();
-  /// A/R^2 for immersion ratio u = h/R (clamped to [0, 1]).
-  double area_ratio(double u) const {
-    if (!(u > 0.0)) return 0.0;  // also NaN
-    if (u >= 1.0) return g[kN];
-    const double x = std::sqrt(u) * kN;
-    int i = static_cast<int>(x);
-    if (i >= kN) i = kN - 1;
-    const double t = x - i, t2 = t * t, t3 = t2 * t;
-    constexpr double w = 1.0 / kN;
-    const auto k = static_cast<std::size_t>(i);
-    // cubic Hermite basis
-    return (2 * t3 - 3 * t2 + 1) * g[k] + (t3 - 2 * t2 + t) * w * dg[k] + (-2 * t3 + 3 * t2) * g[k + 1] +
-           (t3 - t2) * w * dg[k + 1];
-  }
-};
-
 struct Foil {
   double half_rho_area = 0.0;  ///< 0.5 rho A [kg/m]
   FoilCoefficients coeffs;
@@ -86,7 +62,6 @@ struct BoatModel {
   double strip_length_m = 0.0;
   double strip_radius_m = 0.0;
   double rho_g_water = 0.0;  ///< rho_w g [N/m^3]
-  SegmentAreaTable segment;
   double gravity = 9.81;
   double rho_water = 997.0;
 

@@ -250,7 +250,7 @@ LaneDeriv<T> evaluate(const BoatModel& m, const LaneCache<T>& c, const Lanes<T>&
         const Double4 dpe = s.eta[1] + fm(rz, at(r12), fm(ry, at(r11), r10 * rx)) - p0e;
         depth += fm(dzt, at(dt), fm(dze, dpe, fm(dzn, dpn, zeta)));
       }
-      const Double4 fb = force_scale * area_ratio(m.segment, (radius + depth) * inv_radius);
+      const Double4 fb = force_scale * segment_area_ratio((radius + depth) * inv_radius);
       for (int q = 0; q < 4 && b + q < m.n_strips; ++q) add_strip(m.strip_pos[static_cast<std::size_t>(b + q)], fb[q]);
     }
   } else {  // one strip of four boats at a time
@@ -263,7 +263,7 @@ LaneDeriv<T> evaluate(const BoatModel& m, const LaneCache<T>& c, const Lanes<T>&
         const T dpe = s.eta[1] + dot3(r10, r11, r12, r) - c.p0e[k];
         depth += fm(c.dzeta_dt[k], dt, fm(c.dzeta_de[k], dpe, fm(c.dzeta_dn[k], dpn, c.zeta[k])));
       }
-      add_strip(r, force_scale * area_ratio(m.segment, (radius + depth) * inv_radius));
+      add_strip(r, force_scale * segment_area_ratio((radius + depth) * inv_radius));
     }
   }
   // gravity at the CG and buoyancy together

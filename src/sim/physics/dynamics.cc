@@ -222,7 +222,7 @@ inline __attribute__((always_inline)) void evaluate_forces(const BoatModel& m, c
     }
     // strip_buoyancy(): rho g (L/N) R^2 A/R^2 at h/R = (R + depth)/R
     const Double4 u = (m.strip_radius_m + depth) * c.inv_strip_radius;
-    const Double4 fb = k.on * (c.strip_force_scale * area_ratio(m.segment, u));
+    const Double4 fb = k.on * (c.strip_force_scale * segment_area_ratio(u));
     if constexpr (kTerms) {
       for (int j = 0; j < 4 && 4 * b + j < m.n_strips; ++j) {
         d->strip_axis_depth_m[static_cast<std::size_t>(4 * b + j)] = depth[j];

@@ -13,6 +13,7 @@
 #include "core/fast_trig.h"
 #include "core/types.h"
 #include "sim/model/boat_model.h"
+#include "sim/physics/segment_area.h"
 
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
@@ -29,34 +30,7 @@ double segment_area(double r, double h);
 /// (negative: above it): rho g (L/N) A(R, clamp(R + axis_depth, 0, R)).
 inline double strip_buoyancy(const BoatModel& m, double axis_depth_m) {
   const double r = m.strip_radius_m;
-  return m.rho_g_water * m.strip_length_m * r * r * m.segment.area_ratio((r + axis_depth_m) / r);
-}
-
-/// SegmentAreaTable::area_ratio on four lanes (T = Double4) or one,
-/// branch-free: u is clamped to [0, 1] (NaN to 0), where the cubic Hermite
-/// gives the table's end values.
-template <class T>
-inline T area_ratio(const SegmentAreaTable& tab, T u) {
-  constexpr int kN = SegmentAreaTable::kN;
-  u = u > 0.0 ? u : 0.0;
-  u = u < 1.0 ? u : 1.0;
-  const T x = sqrt4(u) * kN;
-  auto i = lane_index(x);
-  i = i < kN ? i : kN - 1;
-  const T t = x - lane_real(i);
-  T g0, d0, g1, d1;
-  for (int j = 0; j < kLanesOf<T>; ++j) {
-    const auto k = static_cast<std::size_t>(lane_index_get(i, j));
-    lane_set(g0, j, tab.g[k]);
-    lane_set(d0, j, tab.dg[k]);
-    lane_set(g1, j, tab.g[k + 1]);
-    lane_set(d1, j, tab.dg[k + 1]);
-  }
-  const T t2 = t * t, t3 = t2 * t;
-  constexpr double w = 1.0 / kN;
-  // cubic Hermite basis, as SegmentAreaTable::area_ratio
-  return (2 * t3 - 3 * t2 + 1) * g0 + (t3 - 2 * t2 + t) * w * d0 + (-2 * t3 + 3 * t2) * g1 +
-         (t3 - t2) * w * d1;
+  return m.rho_g_water * m.strip_length_m * r * r * segment_area_ratio((r + axis_depth_m) / r);
 }
 
 /// Calm-water equilibrium of the free-floating boat at rest: the body-origin

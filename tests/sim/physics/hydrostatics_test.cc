@@ -19,14 +19,18 @@ TEST(Hydrostatics, SegmentAreaLimits) {
   EXPECT_NEAR(segment_area(0.4, 0.4), 0.5 * kPi * 0.16, 1e-12);  // half disc
 }
 
-TEST(Hydrostatics, TabulatedAreaMatchesExactFormula) {
-  const BoatModel& m = eboat();
+TEST(Hydrostatics, SegmentAreaPolynomialMatchesExactFormula) {
+  // the fit's error is 1.2e-15 (scripts/fit_segment_area.py); the old table's was 9e-10
   double worst = 0.0;
   for (int i = 0; i <= 10000; ++i) {
     const double u = i / 10000.0;
-    worst = std::max(worst, std::abs(m.segment.area_ratio(u) - segment_area(1.0, u)));
+    worst = std::max(worst, std::abs(segment_area_ratio(u) - segment_area(1.0, u)));
   }
-  EXPECT_LT(worst, 2e-9);
+  EXPECT_LT(worst, 3e-15);
+  // near u = 0 it is (4 sqrt 2 / 3) u^(3/2) (1 - 0.15 u + ...): relative accuracy holds there too
+  for (const double u : {1e-12, 1e-8, 1e-4}) {
+    EXPECT_NEAR(segment_area_ratio(u) / (4.0 * std::sqrt(2.0) / 3.0 * u * std::sqrt(u)), 1.0, 0.2 * u + 1e-14);
+  }
 }
 
 TEST(Hydrostatics, MaxStripForceMatchesSpec) {
@@ -90,21 +94,22 @@ TEST(Hydrostatics, BowDownProducesAPitchUpMoment) {
   EXPECT_GT(hydrostatic_residual(m, eq[0], eq[1], deg2rad(-3.0))[2], 0.0);
 }
 
-TEST(Hydrostatics, FourLaneAreaMatchesTheTable) {
-  // area_ratio on lanes (the physics step) against SegmentAreaTable::area_ratio, ends included
-  const SegmentAreaTable& t = eboat().segment;
+TEST(Hydrostatics, FourLaneAreaMatchesOneLane) {
+  // segment_area_ratio on lanes (the physics step) against the double form, ends included
   for (int i = -20; i <= 1220; ++i) {
     const double u = i / 1200.0;
-    const Double4 a = area_ratio(t, Double4{u, u * u, 1.0 - u, 0.5 * u});
-    EXPECT_NEAR(a[0], t.area_ratio(u), 1e-15);
-    EXPECT_NEAR(a[1], t.area_ratio(u * u), 1e-15);
-    EXPECT_NEAR(a[2], t.area_ratio(1.0 - u), 1e-15);
-    EXPECT_NEAR(a[3], t.area_ratio(0.5 * u), 1e-15);
+    const Double4 a = segment_area_ratio(Double4{u, u * u, 1.0 - u, 0.5 * u});
+    EXPECT_NEAR(a[0], segment_area_ratio(u), 1e-15);
+    EXPECT_NEAR(a[1], segment_area_ratio(u * u), 1e-15);
+    EXPECT_NEAR(a[2], segment_area_ratio(1.0 - u), 1e-15);
+    EXPECT_NEAR(a[3], segment_area_ratio(0.5 * u), 1e-15);
   }
-  EXPECT_EQ(area_ratio(t, Double4{0.0, -1.0, 1.0, 2.0})[0], 0.0);
-  EXPECT_EQ(area_ratio(t, Double4{0.0, -1.0, 1.0, 2.0})[1], 0.0);
-  EXPECT_EQ(area_ratio(t, Double4{0.0, -1.0, 1.0, 2.0})[2], t.area_ratio(1.0));
-  EXPECT_EQ(area_ratio(t, Double4{0.0, -1.0, 1.0, std::nan("")})[3], 0.0);
+  const Double4 ends = segment_area_ratio(Double4{0.0, -1.0, 2.0, std::nan("")});
+  EXPECT_EQ(ends[0], 0.0);
+  EXPECT_EQ(ends[1], 0.0);
+  EXPECT_NEAR(ends[2], 0.5 * kPi, 1e-15);  // clamped: the half disc
+  EXPECT_EQ(ends[3], 0.0);                 // NaN: dry, never NaN
+  EXPECT_EQ(segment_area_ratio(2.0), segment_area_ratio(1.0));
 }
 
 }  // namespace
