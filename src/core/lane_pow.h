@@ -2,12 +2,14 @@
 // profile (V(h) = V_ref (h / h_ref)^alpha) of four boats at once in the
 // batched step. ln: x = 2^e m, m in [sqrt(1/2), sqrt(2)), ln m = 2 atanh(s)
 // with s = (m - 1)/(m + 1) (|s| <= 0.172, series to s^23); exp: y = n ln 2
-// + r, |r| <= ln(2)/2, Taylor series to r^13, times 2^n. Relative error
-// about 4e-16 + 1.1e-16 |a ln x| (a ln x is rounded before the exp): below
-// 1e-15 for |a ln x| <= 5 (the wind profile's is < 1; tests/core/
-// lane_pow_test.cc), 4e-15 at 10, 3e-13 at 700 (review sweep); the same
-// bits per lane for double and Double4 (with the FMAs spelled out). The exp
-// is fast_exp's method (core/fast_trig.h) in Horner form on any lane type;
+// + r, |r| <= ln(2)/2, Taylor series to r^13, times 2^n; both series in
+// Estrin's scheme (short dependency chains: the step waits on the shear
+// factor), the leading terms added last. Relative error against a long-double
+// pow of the same inputs: 2e-16 for |a ln x| <= 1, 6e-16 to 5, 1e-15 to 10,
+// 7e-15 to 700 (a ln x is rounded before the exp; tests/core/lane_pow_test.cc
+// bounds the wind profile's range at 1e-15); the same bits per lane for
+// double and Double4 (every FMA spelled out). The exp
+// is fast_exp's method (core/fast_trig.h) on any lane type, with FMAs;
 // fast_exp stays double-only and Estrin-shaped, the wave field's bits.
 #pragma once
 
@@ -53,10 +55,15 @@ template <class T>
   e = big ? e + 1.0 : e;
   const T s = (m - 1.0) / (m + 1.0);
   const T z = s * s;
-  T p = lane_splat<T>(1.0 / 23.0);
-  for (int k = 10; k >= 0; --k) p = fma_lanes(p, z, lane_splat<T>(1.0 / (2 * k + 1)));
+  // ln m = 2s (1 + z/3 + z^2/5 + ... + z^11/23) = 2s + 2s z P(z), P in Estrin's
+  // scheme (a short dependency chain); 2s added last, so P's rounding is scaled by z
+  const T z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
+  const auto pair = [&z](int k) { return fma_lanes(z, lane_splat<T>(1.0 / (2 * k + 5)), lane_splat<T>(1.0 / (2 * k + 3))); };
+  const T q0 = fma_lanes(z2, pair(2), pair(0)), q1 = fma_lanes(z2, pair(6), pair(4));
+  const T q2 = fma_lanes(z2, lane_splat<T>(1.0 / 23.0), pair(8));
+  const T p = fma_lanes(z8, q2, fma_lanes(z4, q1, q0));
   const T two_s = s + s;
-  return fma_lanes(e, lane_splat<T>(kLn2Hi), fma_lanes(two_s, p, e * kLn2Lo));
+  return fma_lanes(e, lane_splat<T>(kLn2Hi), fma_lanes(e, lane_splat<T>(kLn2Lo), fma_lanes(two_s * z, p, two_s)));
 }
 
 /// exp y for |y| <= 700.
@@ -67,8 +74,11 @@ template <class T>
   const T rounded = fma_lanes(y, lane_splat<T>(fast_trig_detail::kLog2e), lane_splat<T>(fast_trig_detail::kRoundMagic));
   const T n = rounded - fast_trig_detail::kRoundMagic;  // nearest integer to y / ln 2
   const T r = fma_lanes(0.0 - n, lane_splat<T>(kLn2Lo), fma_lanes(0.0 - n, lane_splat<T>(kLn2Hi), y));
-  T p = lane_splat<T>(inverse_factorial(13));
-  for (int k = 12; k >= 0; --k) p = fma_lanes(p, r, lane_splat<T>(inverse_factorial(k)));
+  // e^r = 1 + r + r^2 (1/2! + r/3! + ... + r^11/13!), the bracket in Estrin's scheme
+  const T r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+  const auto pair = [&r](int k) { return fma_lanes(r, lane_splat<T>(inverse_factorial(k + 1)), lane_splat<T>(inverse_factorial(k))); };
+  const T q0 = fma_lanes(r2, pair(4), pair(2)), q1 = fma_lanes(r2, pair(8), pair(6)), q2 = fma_lanes(r2, pair(12), pair(10));
+  const T p = fma_lanes(r2, fma_lanes(r8, q2, fma_lanes(r4, q1, q0)), r) + 1.0;
   // 2^n from the low bits of `rounded` (n in two's complement there)
   const U scale = (std::bit_cast<U>(rounded) + 1023u) << 52;
   return p * std::bit_cast<T>(scale);
