@@ -1,8 +1,11 @@
-// Branch-light atan2 for the physics hot path. Reduction (Abramowitz &
+// Branch-free atan2 for the physics hot path. Reduction (Abramowitz &
 // Stegun 4.4.8 / 4.4.34): t = min/max in [0, 1], then atan t = pi/4 +
-// atan((t - 1)/(t + 1)) when t > tan(pi/8), leaving |x| <= tan(pi/8) for
-// the Taylor series of atan to degree 25 (truncation < 4e-12 rad).
-// Accuracy: |error| < 1e-11 rad (tests/core/fast_atan_test.cc).
+// atan((t - 1)/(t + 1)) when t > tan(pi/8), leaving |x| <= tan(pi/8); there
+// atan x = x + x z P(z), z = x^2, P of degree 7 fitted by us at Chebyshev
+// nodes (scripts/fit_atan.py; error 4.1e-14 rad). The octant's offset and
+// sign are folded into the last FMA: the foils' angle of attack sits on the
+// force evaluation's critical path. |error| < 1e-13 rad against std::atan2
+// (tests/core/fast_atan_test.cc).
 #pragma once
 
 #include <cmath>
@@ -17,44 +20,21 @@
 
 namespace brisa {
 
-/// atan(x) for |x| <= tan(pi/8) = 0.41421: Taylor series
-/// x sum_k (-z)^k / (2k + 1), z = x^2, k = 0..12, in Estrin's form (a short
-/// dependency chain); T is double or Double4.
+/// (atan x - x) / (x z) for z = x^2 <= tan^2(pi/8): the polynomial P(z) in
+/// Estrin's scheme; T is double or Double4.
 template <class T>
-inline T atan_small(const T& x) {
-  const T y = -(x * x);  // -z
-  const T y2 = y * y, y4 = y2 * y2, y8 = y4 * y4;
-  const T p01 = 1.0 + y * (1.0 / 3.0), p23 = 1.0 / 5.0 + y * (1.0 / 7.0);
-  const T p45 = 1.0 / 9.0 + y * (1.0 / 11.0), p67 = 1.0 / 13.0 + y * (1.0 / 15.0);
-  const T p89 = 1.0 / 17.0 + y * (1.0 / 19.0), p1011 = 1.0 / 21.0 + y * (1.0 / 23.0);
-  const T lo = (p01 + y2 * p23) + y4 * (p45 + y2 * p67);
-  const T hi = (p89 + y2 * p1011) + y4 * (1.0 / 25.0);
-  return x * (lo + y8 * hi);
+inline T atan_tail(const T& z) {
+  constexpr double c0 = -0x1.5555555552617p-2, c1 = 0x1.999999885ec7fp-3, c2 = -0x1.249240dabc69ep-3,
+                   c3 = 0x1.c71963926d8dep-4, c4 = -0x1.7415b658a5a9fp-4, c5 = 0x1.377e1bae7bed4p-4,
+                   c6 = -0x1.edc1cc88dd692p-5, c7 = 0x1.0dfb68d0231a4p-5;
+  const T z2 = z * z, z4 = z2 * z2;
+  return ((c0 + c1 * z) + z2 * (c2 + c3 * z)) + z4 * ((c4 + c5 * z) + z2 * (c6 + c7 * z));
 }
 
-/// atan2(y, x) in (-pi, pi]; atan2(0, 0) = 0.
-inline double fast_atan2(double y, double x) {
-  constexpr double kPi = std::numbers::pi;
-  constexpr double kTanPi8 = 0.41421356237309504880;
-  const double ax = std::abs(x), ay = std::abs(y);
-  const double hi = ax > ay ? ax : ay;
-  const double lo = ax > ay ? ay : ax;
-  if (hi == 0.0) return 0.0;
-  const double t = lo / hi;  // [0, 1]
-  double a;
-  if (t > kTanPi8) {
-    a = 0.25 * kPi + atan_small((t - 1.0) / (t + 1.0));
-  } else {
-    a = atan_small(t);
-  }
-  if (ay > ax) a = 0.5 * kPi - a;
-  if (x < 0.0) a = kPi - a;
-  return y < 0.0 ? -a : a;
-}
-
-/// fast_atan2 on four lanes (T = Double4) or one, y >= 0 (a foil's angle of
-/// attack in 0..pi): the same reduction and series without branches; 0 where
-/// x = y = 0.
+/// atan2(y, x) for y >= 0 (a foil's angle of attack, 0..pi) on four lanes
+/// (T = Double4) or one; 0 where x = y = 0. With theta = atan(lo/hi) in
+/// [0, pi/4] the result is B + S theta, S = +-1 and B a multiple of pi/4
+/// from the octant (y > |x|: pi/2 - theta; x < 0: pi - that).
 template <class T>
 inline T fast_atan2_upper(const T& y, const T& x) {
   constexpr double kPi = std::numbers::pi;
@@ -65,10 +45,23 @@ inline T fast_atan2_upper(const T& y, const T& x) {
   const auto big = lo > kTanPi8 * hi;  // t = lo/hi > tan(pi/8): (t - 1)/(t + 1) = (lo - hi)/(lo + hi)
   const T num = big ? lo - hi : lo;
   const T den = big ? lo + hi : hi;
-  const T t = num / (hi == 0.0 ? 1.0 : den);
-  T a = atan_small(t) + (big ? 0.25 * kPi : 0.0);
-  a = y > ax ? 0.5 * kPi - a : a;
-  return x < 0.0 ? kPi - a : a;
+  const T t = num / (hi == 0.0 ? 1.0 : den);  // theta = (big ? pi/4 : 0) + atan t
+  // octant: steep = y > |x| gives pi/2 - theta, x < 0 then pi - (that)
+  const auto steep = y > ax;
+  const auto left = x < 0.0;
+  const T s1 = steep ? -1.0 : 1.0;
+  const T b1 = steep ? 0.5 * kPi : 0.0;
+  const T s = left ? -s1 : s1;
+  const T b = (left ? kPi - b1 : b1) + (big ? s * (0.25 * kPi) : 0.0);
+  const T st = s * t;
+  return fma_lanes(st * (t * t), atan_tail(t * t), st + b);  // b + s (t + t z P(z))
+}
+
+/// atan2(y, x) in (-pi, pi]; atan2(0, 0) = 0; the same bits as
+/// fast_atan2_upper(|y|, x), negated for y < 0.
+inline double fast_atan2(double y, double x) {
+  const double a = fast_atan2_upper(std::abs(y), x);
+  return y < 0.0 ? -a : a;
 }
 
 }  // namespace brisa

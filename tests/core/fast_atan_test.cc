@@ -16,7 +16,7 @@ TEST(FastAtan, MatchesStdAtan2Everywhere) {
     const double y = rng.uniform(-10.0, 10.0), x = rng.uniform(-10.0, 10.0);
     worst = std::max(worst, std::abs(fast_atan2(y, x) - std::atan2(y, x)));
   }
-  EXPECT_LT(worst, 1e-11);
+  EXPECT_LT(worst, 1e-13);
 }
 
 TEST(FastAtan, AxesAndQuadrants) {
