@@ -34,7 +34,8 @@ inline T atan_tail(const T& z) {
 /// atan2(y, x) for y >= 0 (a foil's angle of attack, 0..pi) on four lanes
 /// (T = Double4) or one; 0 where x = y = 0. With theta = atan(lo/hi) in
 /// [0, pi/4] the result is B + S theta, S = +-1 and B a multiple of pi/4
-/// from the octant (y > |x|: pi/2 - theta; x < 0: pi - that).
+/// from the octant (y > |x|: pi/2 - theta; x < 0: pi - that). For |x|, y up
+/// to 2^1022 (lo + hi must stay finite; the foils' flows are far below).
 template <class T>
 inline T fast_atan2_upper(const T& y, const T& x) {
   constexpr double kPi = std::numbers::pi;
@@ -58,8 +59,13 @@ inline T fast_atan2_upper(const T& y, const T& x) {
 }
 
 /// atan2(y, x) in (-pi, pi]; atan2(0, 0) = 0; the same bits as
-/// fast_atan2_upper(|y|, x), negated for y < 0.
+/// fast_atan2_upper(|y|, x), negated for y < 0 (both scaled by 1/4 first
+/// when either is above 2^1020).
 inline double fast_atan2(double y, double x) {
+  if (std::abs(x) > 0x1p1020 || std::abs(y) > 0x1p1020) {  // keep lo + hi finite: a quarter of each (exact)
+    x *= 0x1p-2;
+    y *= 0x1p-2;
+  }
   const double a = fast_atan2_upper(std::abs(y), x);
   return y < 0.0 ? -a : a;
 }

@@ -4,10 +4,13 @@
 // with s = (m - 1)/(m + 1) (|s| <= 0.172, series to s^23); exp: y = n ln 2
 // + r, |r| <= ln(2)/2, Taylor series to r^13, times 2^n; both series in
 // Estrin's scheme (short dependency chains: the step waits on the shear
-// factor), the leading terms added last. Relative error against a long-double
-// pow of the same inputs: 2e-16 for |a ln x| <= 1, 6e-16 to 5, 1e-15 to 10,
-// 7e-15 to 700 (a ln x is rounded before the exp; tests/core/lane_pow_test.cc
-// bounds the wind profile's range at 1e-15); the same bits per lane for
+// factor), the leading terms added last. Relative error against a quad-
+// precision pow of the same inputs (a review's sweep, 1e6 samples per band):
+// 4.2e-16 for |a ln x| <= 1, 1.9e-15 to 5, 3.6e-15 to 10, 2.5e-13 to 700,
+// dominated by the rounding of a ln x (the exp of the rounded product is
+// within 1.6e-16); 3.5e-16 over the wind profile's range (h / h_ref
+// 0.005-100, a 0.05-0.95; the Horner form gave 3.0e-16; tests/core/
+// lane_pow_test.cc bounds it at 1e-15). The same bits per lane for
 // double and Double4 (every FMA spelled out). The exp
 // is fast_exp's method (core/fast_trig.h) on any lane type, with FMAs;
 // fast_exp stays double-only and Estrin-shaped, the wave field's bits.

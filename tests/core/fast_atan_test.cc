@@ -17,6 +17,13 @@ TEST(FastAtan, MatchesStdAtan2Everywhere) {
     worst = std::max(worst, std::abs(fast_atan2(y, x) - std::atan2(y, x)));
   }
   EXPECT_LT(worst, 1e-13);
+  // the reduction's lo + hi must not overflow near the largest doubles
+  for (const double big : {1.7e308, 1e308, 9e307}) {
+    for (const double other : {1e308, -1.5e308, 1.0, -3e307}) {
+      EXPECT_NEAR(fast_atan2(big, other), std::atan2(big, other), 1e-13) << big << " " << other;
+      EXPECT_NEAR(fast_atan2(other, -big), std::atan2(other, -big), 1e-13) << other << " " << -big;
+    }
+  }
 }
 
 TEST(FastAtan, AxesAndQuadrants) {

@@ -1,9 +1,10 @@
 // Immersed area of a hull strip's half-disc (paper §4.1, Fig. 9) as a
 // polynomial: A/R^2 at immersion ratio u = h/R is acos(1 - u) - (1 - u)
 // sqrt(2u - u^2) = sqrt(u) u Q(u), Q of degree 15 fitted by us at the
-// Chebyshev nodes of [0, 1] (scripts/fit_segment_area.py; error < 1.2e-15
-// against the exact area). Branch-free, on doubles or Double4 lanes (four
-// strips at once in the physics step), the same operations per lane.
+// Chebyshev nodes of [0, 1] (scripts/fit_segment_area.py; error < 1.3e-15
+// against the exact area, with or without FMA contraction). Branch-free, on
+// doubles or Double4 lanes (four strips at once in the physics step), the
+// same operations per lane.
 #pragma once
 
 #include "core/fast_trig.h"
@@ -16,7 +17,8 @@
 namespace brisa {
 
 /// A/R^2 of the circular segment immersed to h = u R; u is clamped to
-/// [0, 1] (NaN to 0): 0 when dry, pi/2 (the half disc) from u = 1 on.
+/// [0, 1] (NaN to 0): 0 when dry, the half disc's pi/2 (2 ulp above it) from
+/// u = 1 on.
 template <class T>
 inline T segment_area_ratio(T u) {
   u = u > 0.0 ? u : 0.0;
