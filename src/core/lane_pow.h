@@ -11,9 +11,9 @@
 // within 1.6e-16); 3.5e-16 over the wind profile's range (h / h_ref
 // 0.005-100, a 0.05-0.95; the Horner form gave 3.0e-16; tests/core/
 // lane_pow_test.cc bounds it at 1e-15). The same bits per lane for
-// double and Double4 (every FMA spelled out). The exp
-// is fast_exp's method (core/fast_trig.h) on any lane type, with FMAs;
-// fast_exp stays double-only and Estrin-shaped, the wave field's bits.
+// double and Double4 (every FMA spelled out). The exp is fast_exp's method
+// (core/fast_trig.h) on any lane type, with FMAs; fast_exp stays
+// double-only, the wave field's bits.
 #pragma once
 
 #include <bit>
@@ -61,7 +61,9 @@ template <class T>
   // ln m = 2s (1 + z/3 + z^2/5 + ... + z^11/23) = 2s + 2s z P(z), P in Estrin's
   // scheme (a short dependency chain); 2s added last, so P's rounding is scaled by z
   const T z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
-  const auto pair = [&z](int k) { return fma_lanes(z, lane_splat<T>(1.0 / (2 * k + 5)), lane_splat<T>(1.0 / (2 * k + 3))); };
+  const auto pair = [&z](int k) {  // z^k / (2k + 3) + z^(k+1) / (2k + 5), over z^k
+    return fma_lanes(z, lane_splat<T>(1.0 / (2 * k + 5)), lane_splat<T>(1.0 / (2 * k + 3)));
+  };
   const T q0 = fma_lanes(z2, pair(2), pair(0)), q1 = fma_lanes(z2, pair(6), pair(4));
   const T q2 = fma_lanes(z2, lane_splat<T>(1.0 / 23.0), pair(8));
   const T p = fma_lanes(z8, q2, fma_lanes(z4, q1, q0));
@@ -79,8 +81,11 @@ template <class T>
   const T r = fma_lanes(0.0 - n, lane_splat<T>(kLn2Lo), fma_lanes(0.0 - n, lane_splat<T>(kLn2Hi), y));
   // e^r = 1 + r + r^2 (1/2! + r/3! + ... + r^11/13!), the bracket in Estrin's scheme
   const T r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
-  const auto pair = [&r](int k) { return fma_lanes(r, lane_splat<T>(inverse_factorial(k + 1)), lane_splat<T>(inverse_factorial(k))); };
-  const T q0 = fma_lanes(r2, pair(4), pair(2)), q1 = fma_lanes(r2, pair(8), pair(6)), q2 = fma_lanes(r2, pair(12), pair(10));
+  const auto pair = [&r](int k) {  // 1/k! + r/(k+1)!
+    return fma_lanes(r, lane_splat<T>(inverse_factorial(k + 1)), lane_splat<T>(inverse_factorial(k)));
+  };
+  const T q0 = fma_lanes(r2, pair(4), pair(2)), q1 = fma_lanes(r2, pair(8), pair(6));
+  const T q2 = fma_lanes(r2, pair(12), pair(10));
   const T p = fma_lanes(r2, fma_lanes(r8, q2, fma_lanes(r4, q1, q0)), r) + 1.0;
   // 2^n from the low bits of `rounded` (n in two's complement there)
   const U scale = (std::bit_cast<U>(rounded) + 1023u) << 52;

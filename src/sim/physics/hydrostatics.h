@@ -8,17 +8,9 @@
 // E-Boat's leeward strips: to about 22 deg of heel, docs/boat.md).
 #pragma once
 
-#include <cmath>
-
-#include "core/fast_trig.h"
 #include "core/types.h"
 #include "sim/model/boat_model.h"
 #include "sim/physics/segment_area.h"
-
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"  // Double4 in inline code (see fast_trig.h)
-#endif
 
 namespace brisa {
 
@@ -53,7 +45,3 @@ Vec3 hydrostatic_equilibrium(const BoatModel& m);
 Vec3 hydrostatic_residual(const BoatModel& m, double z, double phi, double theta);
 
 }  // namespace brisa
-
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
